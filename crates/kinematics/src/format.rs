@@ -1,0 +1,164 @@
+//! Fixed-decimal number formatting for every readout, written by hand so the
+//! WebAssembly module carries no general float-formatting machinery.
+//!
+//! Rules: round half away from zero; a value that rounds to zero prints
+//! without a sign (never "-0.000"); NaN prints as "NaN" and infinities as
+//! "∞"/"-∞"; magnitudes of 10¹⁵ or more, whose digits an `f64` no longer
+//! holds at these precisions, print as "≥1e15"/"≤-1e15".
+
+use glam::DVec2;
+
+/// The largest number of decimals [`fixed`] prints; more are treated as this.
+pub const MAX_DECIMALS: u8 = 9;
+
+/// Beyond this magnitude the fixed-point digits are not meaningful.
+const LIMIT: f64 = 1e15;
+
+/// Formats `value` with exactly `decimals` digits after the point.
+///
+/// ```
+/// use kinematics::format::fixed;
+/// assert_eq!(fixed(0.0049991670832, 6), "0.004999");
+/// assert_eq!(fixed(-0.0001, 3), "0.000");
+/// assert_eq!(fixed(-1.0, 0), "-1");
+/// ```
+pub fn fixed(value: f64, decimals: u8) -> String {
+    let mut out = String::new();
+    write_fixed(&mut out, value, decimals);
+    out
+}
+
+/// Appends `value` with `decimals` digits after the point to `out`.
+/// See [`fixed`] for the rules.
+pub fn write_fixed(out: &mut String, value: f64, decimals: u8) {
+    if value.is_nan() {
+        out.push_str("NaN");
+        return;
+    }
+    if value.is_infinite() {
+        out.push_str(if value > 0.0 { "∞" } else { "-∞" });
+        return;
+    }
+    if value.abs() >= LIMIT {
+        out.push_str(if value > 0.0 { "≥1e15" } else { "≤-1e15" });
+        return;
+    }
+    let decimals = decimals.min(MAX_DECIMALS);
+    let scale = 10u64.pow(u32::from(decimals));
+    // 1e15 · 1e9 overflows u64, so very precise large values are rounded in f64
+    // first; below 2⁵³ the product is exact enough for the digits we print.
+    let scaled = (value.abs() * scale as f64).round();
+    let scaled = if scaled >= u64::MAX as f64 {
+        u64::MAX
+    } else {
+        scaled as u64
+    };
+    if scaled != 0 && value < 0.0 {
+        out.push('-');
+    }
+    push_digits(out, scaled / scale, 1);
+    if decimals > 0 {
+        out.push('.');
+        push_digits(out, scaled % scale, usize::from(decimals));
+    }
+}
+
+/// Formats a 2-vector as "(x, y)" with `decimals` digits each.
+///
+/// ```
+/// use kinematics::format::pair;
+/// assert_eq!(pair(glam::DVec2::new(-0.5, 0.5), 3), "(-0.500, 0.500)");
+/// ```
+pub fn pair(value: DVec2, decimals: u8) -> String {
+    let mut out = String::new();
+    write_pair(&mut out, value, decimals);
+    out
+}
+
+/// Appends "(x, y)" to `out`. See [`pair`].
+pub fn write_pair(out: &mut String, value: DVec2, decimals: u8) {
+    out.push('(');
+    write_fixed(out, value.x, decimals);
+    out.push_str(", ");
+    write_fixed(out, value.y, decimals);
+    out.push(')');
+}
+
+/// Writes a value for a message about bad input: short, and exact enough
+/// for a reader to recognise what they typed (up to six decimals, trailing
+/// zeros removed).
+pub fn describe_value(value: f64) -> String {
+    let mut text = fixed(value, 6);
+    if text.contains('.') && value.is_finite() && value.abs() < LIMIT {
+        let trimmed = text.trim_end_matches('0').trim_end_matches('.').len();
+        text.truncate(trimmed);
+    }
+    if text == "-0" {
+        text = "0".to_owned();
+    }
+    text
+}
+
+/// Appends `number` in decimal, left-padded with zeros to `min_width` digits.
+fn push_digits(out: &mut String, mut number: u64, min_width: usize) {
+    let mut digits = [b'0'; 20];
+    let mut len = 0;
+    while number > 0 || len < min_width {
+        digits[len] = b'0' + (number % 10) as u8;
+        number /= 10;
+        len += 1;
+    }
+    for &digit in digits[..len].iter().rev() {
+        out.push(char::from(digit));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rounds_half_away_from_zero() {
+        assert_eq!(fixed(0.5, 0), "1");
+        assert_eq!(fixed(-0.5, 0), "-1");
+        assert_eq!(fixed(1.25, 1), "1.3");
+        assert_eq!(fixed(2.0, 2), "2.00");
+    }
+
+    #[test]
+    fn never_prints_negative_zero() {
+        for value in [-0.0, -1e-12, -0.0004, -4.9e-7] {
+            assert_eq!(fixed(value, 3), "0.000", "{value}");
+        }
+        assert_eq!(fixed(-4.9e-7, 6), "0.000000");
+        assert_eq!(fixed(-5.1e-7, 6), "-0.000001");
+        assert_eq!(fixed(-0.0, 0), "0");
+    }
+
+    #[test]
+    fn pads_fraction_digits() {
+        assert_eq!(fixed(0.004999, 6), "0.004999");
+        assert_eq!(fixed(12.05, 3), "12.050");
+        assert_eq!(fixed(1e-9, 9), "0.000000001");
+        assert_eq!(fixed(123456789.0, 0), "123456789");
+    }
+
+    #[test]
+    fn unusual_values_have_words_not_digits() {
+        assert_eq!(fixed(f64::NAN, 3), "NaN");
+        assert_eq!(fixed(f64::INFINITY, 3), "∞");
+        assert_eq!(fixed(f64::NEG_INFINITY, 3), "-∞");
+        assert_eq!(fixed(1e20, 3), "≥1e15");
+        assert_eq!(fixed(-1e300, 3), "≤-1e15");
+        assert_eq!(fixed(1e14, 9).len(), "100000000000000.000000000".len());
+        assert_eq!(fixed(1.0, 200), "1.000000000");
+    }
+
+    #[test]
+    fn describes_values_briefly() {
+        assert_eq!(describe_value(-2.5), "-2.5");
+        assert_eq!(describe_value(3.0), "3");
+        assert_eq!(describe_value(f64::NAN), "NaN");
+        assert_eq!(describe_value(-1e-9), "0");
+    }
+}

@@ -1,0 +1,1 @@
+//! The Jacobian experiment in the browser.

@@ -1,0 +1,2 @@
+//! Build, serve, test and benchmark the lesson.
+fn main() {}
