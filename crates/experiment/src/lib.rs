@@ -1,1 +1,67 @@
-//! The view model of the Jacobian experiment.
+//! The view model of the Jacobian experiment: from the five control values to
+//! everything the page shows, as plain data in screen terms.
+//!
+//! Nothing here touches the DOM; the widget crate copies these values into
+//! elements it built once. See ARCHITECTURE.md.
+//!
+//! ```
+//! use experiment::{Controls, view};
+//! let scene = view(&Controls::default())?;
+//! assert_eq!(scene.readout("velocity"), Some("(0.000, 0.500)"));
+//! assert_eq!(scene.readout("error"), Some("0.004999"));
+//! # Ok::<(), kinematics::InputError>(())
+//! ```
+
+mod analysis;
+mod controls;
+pub mod exercise;
+pub mod plot;
+mod preset;
+mod readouts;
+
+pub use analysis::{Analysis, analyse};
+pub use controls::{
+    CONTROLS, ControlId, ControlSpec, Controls, Notice, ParseProblem, parse_number, query_pairs,
+};
+pub use plot::{PLOTS, PlotScene, PlotSpec};
+pub use preset::Preset;
+pub use readouts::{
+    READOUT_KEYS, Readout, announcement, jacobian_cells, rank_text, readouts, status_sentence,
+};
+
+/// Everything the experiment shows for one state.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scene {
+    /// The Jacobian entries: rows x, y; columns q₁, q₂.
+    pub jacobian: [[String; 2]; 2],
+    /// The readouts, in [`READOUT_KEYS`] order.
+    pub readouts: Vec<Readout>,
+    /// What the state means, in a sentence or two.
+    pub status: String,
+    /// The short summary a live region announces.
+    pub announcement: String,
+    /// One scene per entry of [`PLOTS`], in the same order.
+    pub plots: Vec<PlotScene>,
+}
+
+impl Scene {
+    /// The formatted value of the readout with this key.
+    pub fn readout(&self, key: &str) -> Option<&str> {
+        self.readouts
+            .iter()
+            .find(|readout| readout.key == key)
+            .map(|readout| readout.value.as_str())
+    }
+}
+
+/// The whole scene for `controls`.
+pub fn view(controls: &Controls) -> Result<Scene, kinematics::InputError> {
+    let analysis = analyse(controls)?;
+    Ok(Scene {
+        jacobian: jacobian_cells(&analysis),
+        readouts: readouts(&analysis),
+        status: status_sentence(&analysis),
+        announcement: announcement(&analysis),
+        plots: PLOTS.iter().map(|spec| (spec.scene)(&analysis)).collect(),
+    })
+}

@@ -1,1 +1,515 @@
-//! The Jacobian experiment in the browser.
+//! The Jacobian experiment in the browser: builds the widget's DOM once and,
+//! on each input, copies the view model's values into it in place.
+//!
+//! JavaScript only loads this module and defines the `<jacobian-arm>`
+//! element, which constructs a [`Widget`] in its shadow root. Every number and
+//! sentence comes from the `experiment` crate. Input is coalesced to at most
+//! one update per animation frame.
+
+mod build;
+mod dom;
+mod lesson;
+
+use std::cell::RefCell;
+use std::rc::{Rc, Weak};
+
+use experiment::{CONTROLS, ControlId, Controls, Notice, Preset, Scene, view};
+use wasm_bindgen::JsCast;
+use wasm_bindgen::prelude::*;
+use web_sys::{Element, HtmlElement, HtmlInputElement, ShadowRoot};
+
+use crate::build::{Elements, Parts, build};
+use crate::dom::{Listener, document, html};
+
+pub use lesson::wire_lesson_page;
+
+/// How long a change must settle before the live region announces it.
+const ANNOUNCE_DELAY_MS: i32 = 700;
+
+/// One mounted experiment. Dropping it (or calling `free()` from JavaScript)
+/// removes its listeners.
+#[wasm_bindgen]
+pub struct Widget {
+    inner: Rc<RefCell<Inner>>,
+}
+
+impl std::fmt::Debug for Widget {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Widget").field("query", &self.query()).finish()
+    }
+}
+
+struct Inner {
+    host: HtmlElement,
+    controls: Controls,
+    initial: Controls,
+    elements: Elements,
+    cache: Cache,
+    frame_pending: bool,
+    /// Whether the next render came from the reader and should fire `change`.
+    user_change: bool,
+    announce_timer: Option<i32>,
+    announced: String,
+    pending_announcement: String,
+    listeners: Vec<Listener>,
+    frame_callback: Option<Closure<dyn FnMut()>>,
+    announce_callback: Option<Closure<dyn FnMut()>>,
+}
+
+/// The last text and attribute values written, so unchanged ones are skipped.
+#[derive(Default)]
+struct Cache {
+    texts: Vec<String>,
+    marks: Vec<Vec<MarkCache>>,
+}
+
+#[derive(Default, Clone)]
+struct MarkCache {
+    attrs: Vec<String>,
+    text: String,
+    visible: Option<bool>,
+}
+
+thread_local! {
+    /// Every mounted widget, so lesson buttons can find the one they target.
+    static MOUNTED: RefCell<Vec<(HtmlElement, Weak<RefCell<Inner>>)>> = const { RefCell::new(Vec::new()) };
+}
+
+#[wasm_bindgen]
+impl Widget {
+    /// Builds the experiment inside `root` (the host's shadow root), taking its
+    /// initial state from the host's `preset`, `q1`, `q2`, `rate1`, `rate2` and
+    /// `dt` attributes and what to show from `controls`, `presets`, `readouts`
+    /// and `plots`.
+    #[wasm_bindgen(constructor)]
+    pub fn new(host: HtmlElement, root: ShadowRoot) -> Result<Widget, JsValue> {
+        let document = document()?;
+        let (controls, notices) = Controls::from_query(&attribute_query(&host));
+        let parts = parts_from_attributes(&host);
+        let scene = view(&controls).map_err(|error| JsValue::from_str(&error.to_string()))?;
+        let container = html(&document, "div", "widget")?;
+        container.set_attribute("part", "widget")?;
+        root.append_child(&container)?;
+        let elements = build(&document, &container, &scene, &parts)?;
+        let inner = Rc::new(RefCell::new(Inner {
+            host: host.clone(),
+            controls,
+            initial: controls,
+            elements,
+            cache: Cache::default(),
+            frame_pending: false,
+            user_change: false,
+            announce_timer: None,
+            announced: String::new(),
+            pending_announcement: String::new(),
+            listeners: Vec::new(),
+            frame_callback: None,
+            announce_callback: None,
+        }));
+        attach_listeners(&inner)?;
+        {
+            let mut state = inner.borrow_mut();
+            state.sync_inputs();
+            state.apply(&scene);
+            state.show_notices(&notices);
+        }
+        MOUNTED.with(|mounted| {
+            let mut mounted = mounted.borrow_mut();
+            mounted.retain(|(_, weak)| weak.strong_count() > 0);
+            mounted.push((host, Rc::downgrade(&inner)));
+        });
+        Ok(Widget { inner })
+    }
+
+    /// The state as a URL query: `q1=0&q2=90&rate1=0.50&rate2=-0.50&dt=0.20`.
+    pub fn query(&self) -> String {
+        self.inner.borrow().controls.to_query()
+    }
+
+    /// Sets the state from a URL query (missing keys take their defaults).
+    /// Bad values are reported in the widget's notice.
+    #[wasm_bindgen(js_name = setQuery)]
+    pub fn set_query(&self, query: &str) {
+        let (controls, notices) = Controls::from_query(query);
+        set_controls(&self.inner, controls, false);
+        self.inner.borrow_mut().show_notices(&notices);
+    }
+
+    /// Re-reads the host's state attributes after one of them changed.
+    #[wasm_bindgen(js_name = attributesChanged)]
+    pub fn attributes_changed(&self) {
+        let query = attribute_query(&self.inner.borrow().host);
+        self.set_query(&query);
+    }
+}
+
+/// The host's state attributes as a query, preset first.
+fn attribute_query(host: &HtmlElement) -> String {
+    let mut query = String::new();
+    let keys = std::iter::once("preset").chain(CONTROLS.iter().map(|spec| spec.key));
+    for key in keys {
+        if let Some(value) = host.get_attribute(key) {
+            if !query.is_empty() {
+                query.push('&');
+            }
+            query.push_str(key);
+            query.push('=');
+            // The value is matched, parsed and echoed as text; never as markup.
+            query.push_str(&value.replace('%', "%25").replace('&', "%26"));
+        }
+    }
+    query
+}
+
+/// `controls="false"`, `presets="false"`, `readouts="false"` hide those parts;
+/// `plots="arm"` lists the plots to show (all by default, `none` for none).
+fn parts_from_attributes(host: &HtmlElement) -> Parts {
+    let shown = |name: &str| {
+        host.get_attribute(name)
+            .is_none_or(|value| value.trim() != "false")
+    };
+    let mut parts = Parts {
+        controls: shown("controls"),
+        presets: shown("presets"),
+        readouts: shown("readouts"),
+        ..Parts::default()
+    };
+    if let Some(list) = host.get_attribute("plots") {
+        parts
+            .plots
+            .retain(|key| list.split([' ', ',']).any(|wanted| wanted.trim() == *key));
+    }
+    parts
+}
+
+/// Puts new control values in place and schedules a render.
+fn set_controls(inner: &Rc<RefCell<Inner>>, controls: Controls, from_reader: bool) {
+    {
+        let mut state = inner.borrow_mut();
+        state.controls = controls;
+        state.user_change |= from_reader;
+        state.sync_inputs();
+    }
+    schedule_frame(inner);
+}
+
+fn attach_listeners(inner: &Rc<RefCell<Inner>>) -> Result<(), JsValue> {
+    let mut listeners = Vec::new();
+    let state = inner.borrow();
+    for (index, id) in ControlId::ALL.into_iter().enumerate() {
+        let weak = Rc::downgrade(inner);
+        let slider = state.elements.sliders[index].clone();
+        listeners.push(Listener::new(&slider.clone(), "input", move |_| {
+            let Some(inner) = weak.upgrade() else { return };
+            let (controls, _) = inner.borrow().controls.with(id, slider.value_as_number());
+            {
+                let mut state = inner.borrow_mut();
+                state.controls = controls;
+                state.user_change = true;
+                state.write_number(id);
+            }
+            schedule_frame(&inner);
+        })?);
+
+        // While typing, accept only complete, in-range numbers; on commit
+        // (Enter or leaving the field), clamp and explain.
+        let weak = Rc::downgrade(inner);
+        let number = state.elements.numbers[index].clone();
+        listeners.push(Listener::new(&number.clone(), "input", move |_| {
+            let Some(inner) = weak.upgrade() else { return };
+            let text = number.value();
+            let (controls, notice) = inner.borrow().controls.with_text(id, &text);
+            if notice.is_none() {
+                {
+                    let mut state = inner.borrow_mut();
+                    state.controls = controls;
+                    state.user_change = true;
+                    state.write_slider(id);
+                }
+                schedule_frame(&inner);
+            }
+        })?);
+        let weak = Rc::downgrade(inner);
+        let number = state.elements.numbers[index].clone();
+        listeners.push(Listener::new(&number.clone(), "change", move |_| {
+            let Some(inner) = weak.upgrade() else { return };
+            let text = number.value();
+            let (controls, notice) = inner.borrow().controls.with_text(id, &text);
+            {
+                let mut state = inner.borrow_mut();
+                state.user_change |= controls != state.controls;
+                state.controls = controls;
+                state.write_slider(id);
+                state.write_number(id);
+                state.show_notices(notice.as_slice());
+            }
+            schedule_frame(&inner);
+        })?);
+    }
+    for (preset, button) in &state.elements.preset_buttons {
+        let weak = Rc::downgrade(inner);
+        let preset = *preset;
+        listeners.push(Listener::new(button, "click", move |_| {
+            if let Some(inner) = weak.upgrade() {
+                inner.borrow_mut().show_notices(&[]);
+                set_controls(&inner, preset.controls(), true);
+            }
+        })?);
+    }
+    let weak = Rc::downgrade(inner);
+    listeners.push(Listener::new(
+        &state.elements.reset_button,
+        "click",
+        move |_| {
+            if let Some(inner) = weak.upgrade() {
+                let initial = inner.borrow().initial;
+                inner.borrow_mut().show_notices(&[]);
+                set_controls(&inner, initial, true);
+            }
+        },
+    )?);
+    drop(state);
+    inner.borrow_mut().listeners = listeners;
+    Ok(())
+}
+
+/// Requests one animation frame for all input since the last render.
+fn schedule_frame(inner: &Rc<RefCell<Inner>>) {
+    let mut state = inner.borrow_mut();
+    if state.frame_pending {
+        return;
+    }
+    if state.frame_callback.is_none() {
+        let weak = Rc::downgrade(inner);
+        state.frame_callback = Some(Closure::new(move || {
+            if let Some(inner) = weak.upgrade() {
+                render(&inner);
+            }
+        }));
+    }
+    let requested =
+        web_sys::window()
+            .zip(state.frame_callback.as_ref())
+            .map(|(window, callback)| {
+                window.request_animation_frame(callback.as_ref().unchecked_ref())
+            });
+    state.frame_pending = matches!(requested, Some(Ok(_)));
+}
+
+/// Renders the current controls, then tells the page about a reader's change.
+fn render(inner: &Rc<RefCell<Inner>>) {
+    let fire_change = {
+        let mut state = inner.borrow_mut();
+        state.frame_pending = false;
+        match view(&state.controls) {
+            Ok(scene) => state.apply(&scene),
+            Err(error) => state.show_error(&error.to_string()),
+        }
+        std::mem::take(&mut state.user_change)
+    };
+    schedule_announcement(inner);
+    if fire_change {
+        let (host, query) = {
+            let state = inner.borrow();
+            (state.host.clone(), state.controls.to_query())
+        };
+        let init = web_sys::CustomEventInit::new();
+        init.set_bubbles(true);
+        init.set_composed(true);
+        init.set_detail(&JsValue::from_str(&query));
+        if let Ok(event) = web_sys::CustomEvent::new_with_event_init_dict("change", &init) {
+            let _ = host.dispatch_event(&event);
+        }
+    }
+}
+
+/// Announces velocity and rank once input has paused, not on every step.
+fn schedule_announcement(inner: &Rc<RefCell<Inner>>) {
+    let mut state = inner.borrow_mut();
+    let Some(window) = web_sys::window() else {
+        return;
+    };
+    if let Some(timer) = state.announce_timer.take() {
+        window.clear_timeout_with_handle(timer);
+    }
+    if state.announce_callback.is_none() {
+        let weak = Rc::downgrade(inner);
+        state.announce_callback = Some(Closure::new(move || {
+            if let Some(inner) = weak.upgrade() {
+                let mut state = inner.borrow_mut();
+                state.announce_timer = None;
+                if state.pending_announcement != state.announced {
+                    let text = state.pending_announcement.clone();
+                    state.elements.live.set_text_content(Some(&text));
+                    state.announced = text;
+                }
+            }
+        }));
+    }
+    if let Some(callback) = state.announce_callback.as_ref() {
+        state.announce_timer = window
+            .set_timeout_with_callback_and_timeout_and_arguments_0(
+                callback.as_ref().unchecked_ref(),
+                ANNOUNCE_DELAY_MS,
+            )
+            .ok();
+    }
+}
+
+impl Inner {
+    /// Writes a scene into the elements, skipping values that did not change.
+    fn apply(&mut self, scene: &Scene) {
+        let elements = &self.elements;
+        let texts = scene
+            .jacobian
+            .iter()
+            .flatten()
+            .zip(&elements.jacobian)
+            .chain(
+                scene
+                    .readouts
+                    .iter()
+                    .map(|readout| &readout.value)
+                    .zip(&elements.readouts),
+            )
+            .chain(std::iter::once((&scene.status, &elements.status)))
+            .chain(
+                scene
+                    .plots
+                    .iter()
+                    .map(|plot| &plot.description)
+                    .zip(elements.plots.iter().map(|plot| &plot.description)),
+            );
+        for (index, (text, element)) in texts.enumerate() {
+            if self.cache.texts.len() <= index {
+                self.cache.texts.push(String::from("\u{0}"));
+            }
+            if self.cache.texts[index] != *text {
+                element.set_text_content(Some(text));
+                self.cache.texts[index].clone_from(text);
+            }
+        }
+        self.cache.marks.resize(scene.plots.len(), Vec::new());
+        for ((plot, plot_elements), cache) in scene
+            .plots
+            .iter()
+            .zip(&elements.plots)
+            .zip(&mut self.cache.marks)
+        {
+            cache.resize(plot.marks.len(), MarkCache::default());
+            for ((mark, element), cached) in plot
+                .marks
+                .iter()
+                .zip(&plot_elements.marks)
+                .zip(cache.iter_mut())
+            {
+                apply_mark(element, mark, cached);
+            }
+        }
+        for (preset, button) in &elements.preset_buttons {
+            let pressed = Preset::matching(&self.controls) == Some(*preset);
+            let _ = button.set_attribute("aria-pressed", if pressed { "true" } else { "false" });
+        }
+        self.pending_announcement.clone_from(&scene.announcement);
+    }
+
+    /// Moves every slider and number field to the current values.
+    fn sync_inputs(&self) {
+        for id in ControlId::ALL {
+            self.write_slider(id);
+            self.write_number(id);
+        }
+    }
+
+    fn write_slider(&self, id: ControlId) {
+        let value = self.controls.get(id);
+        let slider = &self.elements.sliders[id.index()];
+        slider.set_value(&kinematics::format::fixed(value, 6));
+        let spec = id.spec();
+        let _ = slider.set_attribute(
+            "aria-valuetext",
+            &format!("{} {}", spec.format(value), spec.unit_spoken),
+        );
+    }
+
+    fn write_number(&self, id: ControlId) {
+        let number: &HtmlInputElement = &self.elements.numbers[id.index()];
+        number.set_value(&id.spec().format(self.controls.get(id)));
+    }
+
+    /// Shows the notices (or hides the notice line when there are none) and
+    /// logs each once.
+    fn show_notices(&mut self, notices: &[Notice]) {
+        let notice: &Element = &self.elements.notice;
+        if notices.is_empty() {
+            let _ = notice.set_attribute("hidden", "");
+            return;
+        }
+        let text = notices
+            .iter()
+            .map(|notice| notice.message.as_str())
+            .collect::<Vec<_>>()
+            .join(" ");
+        web_sys::console::warn_1(&JsValue::from_str(&format!("jacobian-arm: {text}")));
+        notice.set_text_content(Some(&text));
+        let _ = notice.remove_attribute("hidden");
+    }
+
+    fn show_error(&mut self, message: &str) {
+        self.show_notices(&[Notice {
+            control: None,
+            message: message.to_owned(),
+        }]);
+    }
+}
+
+fn apply_mark(element: &Element, mark: &experiment::plot::Mark, cached: &mut MarkCache) {
+    cached.attrs.resize(mark.attrs.len(), String::new());
+    for ((name, value), last) in mark.attrs.iter().zip(cached.attrs.iter_mut()) {
+        if last != value {
+            let _ = element.set_attribute(name, value);
+            last.clone_from(value);
+        }
+    }
+    if cached.text != mark.text {
+        element.set_text_content(Some(&mark.text));
+        cached.text.clone_from(&mark.text);
+    }
+    if cached.visible != Some(mark.visible) {
+        let _ = if mark.visible {
+            element.remove_attribute("visibility")
+        } else {
+            element.set_attribute("visibility", "hidden")
+        };
+        cached.visible = Some(mark.visible);
+    }
+}
+
+/// Sets the widget mounted on `host`, if any, to `query` and scrolls it into view.
+pub(crate) fn set_mounted_state(host: &Element, query: Option<&str>, halve_dt: bool) -> bool {
+    let inner = MOUNTED.with(|mounted| {
+        mounted
+            .borrow()
+            .iter()
+            .find(|(element, _)| element.is_same_node(Some(host)))
+            .and_then(|(_, weak)| weak.upgrade())
+    });
+    let Some(inner) = inner else { return false };
+    let controls = match query {
+        Some(query) => {
+            let (controls, notices) = Controls::from_query(query);
+            inner.borrow_mut().show_notices(&notices);
+            controls
+        }
+        None => inner.borrow().controls,
+    };
+    let controls = if halve_dt {
+        let duration = controls.get(ControlId::Duration);
+        controls.with(ControlId::Duration, duration / 2.0).0
+    } else {
+        controls
+    };
+    set_controls(&inner, controls, true);
+    host.scroll_into_view();
+    true
+}

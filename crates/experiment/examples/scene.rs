@@ -1,0 +1,25 @@
+//! Prints the scene of a state given as a URL query, for a quick look.
+
+use experiment::{Controls, PLOTS, view};
+
+fn main() {
+    let query = std::env::args().nth(1).unwrap_or_default();
+    let (controls, notices) = Controls::from_query(&query);
+    for notice in notices {
+        println!("notice: {}", notice.message);
+    }
+    match view(&controls) {
+        Ok(scene) => {
+            println!("J = {:?}", scene.jacobian);
+            for readout in &scene.readouts {
+                println!("{}: {} {}", readout.label, readout.value, readout.unit);
+            }
+            println!("{}", scene.status);
+            println!("{}", scene.announcement);
+            for (spec, plot) in PLOTS.iter().zip(&scene.plots) {
+                println!("{}: {}", spec.title, plot.description);
+            }
+        }
+        Err(error) => println!("error: {error}"),
+    }
+}

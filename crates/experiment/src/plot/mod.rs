@@ -1,0 +1,152 @@
+//! Plots as plain data: each plot is a fixed list of SVG marks whose
+//! attributes change with the state, so the page builds the elements once and
+//! then only updates attributes and text.
+//!
+//! Adding a plot means adding a module with a [`PlotSpec`] and listing it in
+//! [`PLOTS`]; the widget and the static renderer handle any plot.
+
+pub mod arm;
+pub mod axes;
+pub mod path;
+pub mod svg;
+pub mod velocity;
+
+use crate::analysis::Analysis;
+
+/// The side of every plot's square viewBox, in SVG user units.
+pub const SIZE: f64 = 320.0;
+
+/// The SVG element a mark is drawn with.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Tag {
+    /// `<line>`: x1, y1, x2, y2.
+    Line,
+    /// `<circle>`: cx, cy, r.
+    Circle,
+    /// `<rect>`: x, y, width, height.
+    Rect,
+    /// `<path>`: d.
+    Path,
+    /// `<polygon>`: points.
+    Polygon,
+    /// `<text>`: x, y and its text.
+    Text,
+}
+
+impl Tag {
+    /// The element name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Tag::Line => "line",
+            Tag::Circle => "circle",
+            Tag::Rect => "rect",
+            Tag::Path => "path",
+            Tag::Polygon => "polygon",
+            Tag::Text => "text",
+        }
+    }
+}
+
+/// One SVG element of a plot. A plot always has the same marks in the same
+/// order with the same attribute names; only values, text and visibility change.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Mark {
+    /// Stable name, unique in its plot (`tip`, `sum-head`, `x-tick-3`, …).
+    pub key: &'static str,
+    /// Element kind.
+    pub tag: Tag,
+    /// CSS class that gives the mark its colour, dash and shape.
+    pub class: &'static str,
+    /// Geometry attributes, in SVG user units.
+    pub attrs: Vec<(&'static str, String)>,
+    /// Text content (for [`Tag::Text`]), else empty.
+    pub text: String,
+    /// False when the mark has nothing to show (a zero vector, an unused tick).
+    pub visible: bool,
+}
+
+impl Mark {
+    /// A visible mark with no text.
+    pub fn new(key: &'static str, tag: Tag, class: &'static str) -> Mark {
+        Mark {
+            key,
+            tag,
+            class,
+            attrs: Vec::new(),
+            text: String::new(),
+            visible: true,
+        }
+    }
+
+    /// The mark with one more attribute.
+    pub fn attr(mut self, name: &'static str, value: String) -> Mark {
+        self.attrs.push((name, value));
+        self
+    }
+
+    /// The mark with its text set.
+    pub fn with_text(mut self, text: String) -> Mark {
+        self.text = text;
+        self
+    }
+
+    /// The mark shown or hidden.
+    pub fn shown(mut self, visible: bool) -> Mark {
+        self.visible = visible;
+        self
+    }
+}
+
+/// The shape drawn beside a legend label.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Swatch {
+    /// A filled circle.
+    Dot,
+    /// A square outline.
+    OpenSquare,
+    /// A filled square.
+    FilledSquare,
+    /// A short line, styled by the entry's class (solid, dashed, dotted).
+    Line,
+}
+
+/// One legend entry.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct LegendEntry {
+    /// The class of the marks it explains.
+    pub class: &'static str,
+    /// What those marks are.
+    pub label: &'static str,
+    /// How the swatch is drawn.
+    pub swatch: Swatch,
+}
+
+/// A plot's state-dependent content.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PlotScene {
+    /// A text description with the live values, for readers who cannot see the plot.
+    pub description: String,
+    /// The marks, always the same keys in the same order.
+    pub marks: Vec<Mark>,
+}
+
+/// What never changes about a plot, and how to draw its scene.
+#[derive(Clone, Copy, Debug)]
+pub struct PlotSpec {
+    /// Stable name, used in the embed attribute that shows or hides the plot.
+    pub key: &'static str,
+    /// The plot's title, with its unit.
+    pub title: &'static str,
+    /// The legend entries.
+    pub legend: &'static [LegendEntry],
+    /// Draws the plot for a state.
+    pub scene: fn(&Analysis) -> PlotScene,
+}
+
+/// Every plot, in display order.
+pub const PLOTS: [PlotSpec; 2] = [arm::SPEC, velocity::SPEC];
+
+/// A coordinate in SVG user units, two decimals (a hundredth of a pixel or so).
+pub(crate) fn px(value: f64) -> String {
+    kinematics::format::fixed(value, 2)
+}

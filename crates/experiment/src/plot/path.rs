@@ -1,0 +1,89 @@
+//! Geometry written to a sink: the same arrow or square can become an SVG
+//! path string, a polygon's point list, or anything else that takes points.
+
+use kinematics::DVec2;
+use kinematics::format::write_fixed;
+
+/// Receives outlines point by point, in SVG user units.
+pub trait PathSink {
+    /// Starts a new outline at `point`.
+    fn move_to(&mut self, point: DVec2);
+    /// Continues the outline to `point`.
+    fn line_to(&mut self, point: DVec2);
+    /// Closes the current outline.
+    fn close(&mut self);
+}
+
+/// An SVG `d` attribute, coordinates to two decimals.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct SvgPath(pub String);
+
+impl SvgPath {
+    fn command(&mut self, letter: char, point: DVec2) {
+        if !self.0.is_empty() {
+            self.0.push(' ');
+        }
+        self.0.push(letter);
+        write_fixed(&mut self.0, point.x, 2);
+        self.0.push(' ');
+        write_fixed(&mut self.0, point.y, 2);
+    }
+}
+
+impl PathSink for SvgPath {
+    fn move_to(&mut self, point: DVec2) {
+        self.command('M', point);
+    }
+
+    fn line_to(&mut self, point: DVec2) {
+        self.command('L', point);
+    }
+
+    fn close(&mut self) {
+        self.0.push_str(" Z");
+    }
+}
+
+/// A `<polygon>` `points` attribute: "x,y x,y …"; outlines are implicitly closed.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct PointList(pub String);
+
+impl PathSink for PointList {
+    fn move_to(&mut self, point: DVec2) {
+        self.line_to(point);
+    }
+
+    fn line_to(&mut self, point: DVec2) {
+        if !self.0.is_empty() {
+            self.0.push(' ');
+        }
+        write_fixed(&mut self.0, point.x, 2);
+        self.0.push(',');
+        write_fixed(&mut self.0, point.y, 2);
+    }
+
+    fn close(&mut self) {}
+}
+
+/// The triangle of an arrow head pointing from `from` to `to`, in pixels.
+///
+/// Returns where the shaft should end, so a thick or dashed shaft does not
+/// poke through the point. A short arrow gets a proportionally smaller head.
+pub fn arrow_head(from: DVec2, to: DVec2, sink: &mut impl PathSink) -> DVec2 {
+    const HEAD_LENGTH: f64 = 11.0;
+    const HEAD_HALF_WIDTH: f64 = 5.0;
+    let shaft = to - from;
+    let length = shaft.length();
+    if length == 0.0 {
+        return to;
+    }
+    let along = shaft / length;
+    let scale = (length * 0.6 / HEAD_LENGTH).min(1.0);
+    let base = to - along * HEAD_LENGTH * scale;
+    let across = along.perp() * HEAD_HALF_WIDTH * scale;
+    sink.move_to(to);
+    sink.line_to(base + across);
+    sink.line_to(base - across);
+    sink.close();
+    base
+}

@@ -1,0 +1,126 @@
+//! Plot 2, "Velocity contributions": the shoulder's and the elbow's share of
+//! the tip velocity and their sum, as arrows from the origin.
+
+use kinematics::DVec2;
+use kinematics::format::{fixed, pair};
+
+use super::axes::Frame;
+use super::path::{PointList, arrow_head};
+use super::{LegendEntry, Mark, PlotScene, PlotSpec, Swatch, Tag, px};
+use crate::analysis::Analysis;
+
+/// The velocity plot.
+pub const SPEC: PlotSpec = PlotSpec {
+    key: "velocity",
+    title: "Velocity contributions (m/s)",
+    legend: &[
+        LegendEntry {
+            class: "mark-shoulder",
+            label: "Shoulder: column 1 × q̇₁ (dashed)",
+            swatch: Swatch::Line,
+        },
+        LegendEntry {
+            class: "mark-elbow",
+            label: "Elbow: column 2 × q̇₂ (dotted)",
+            swatch: Swatch::Line,
+        },
+        LegendEntry {
+            class: "mark-sum",
+            label: "Sum: tip velocity (solid)",
+            swatch: Swatch::Line,
+        },
+    ],
+    scene,
+};
+
+fn scene(analysis: &Analysis) -> PlotScene {
+    let contributions = &analysis.contributions;
+    let vectors = [
+        contributions.shoulder,
+        contributions.elbow,
+        analysis.velocity,
+    ];
+    let extent = vectors
+        .iter()
+        .fold(0.0_f64, |widest, v| widest.max(v.x.abs()).max(v.y.abs()));
+    let frame = Frame::fit(extent, 1.0);
+
+    let mut marks = frame.marks("vₓ (m/s)", "vᵧ (m/s)");
+    marks.extend(arrow(
+        &frame,
+        ["shoulder-shaft", "shoulder-head"],
+        "mark-shoulder",
+        vectors[0],
+    ));
+    marks.extend(arrow(
+        &frame,
+        ["elbow-shaft", "elbow-head"],
+        "mark-elbow",
+        vectors[1],
+    ));
+    marks.extend(arrow(
+        &frame,
+        ["sum-shaft", "sum-head"],
+        "mark-sum",
+        vectors[2],
+    ));
+    let origin = frame.to_px(DVec2::ZERO);
+    marks.push(
+        Mark::new("origin", Tag::Circle, "mark-origin")
+            .attr("cx", px(origin.x))
+            .attr("cy", px(origin.y))
+            .attr("r", px(2.5)),
+    );
+
+    let describe = |vector: DVec2| {
+        if is_drawn(vector) {
+            format!("{} m/s", pair(vector, 3))
+        } else {
+            format!("{} m/s (zero, no arrow)", pair(vector, 3))
+        }
+    };
+    let description = format!(
+        "Velocity contributions in metres per second, axes from {range} on both vₓ and vᵧ. \
+         Shoulder contribution {shoulder}, elbow contribution {elbow}, their sum, the tip \
+         velocity, {sum}; speed {speed} m/s.",
+        range = frame.range_text(),
+        shoulder = describe(vectors[0]),
+        elbow = describe(vectors[1]),
+        sum = describe(vectors[2]),
+        speed = fixed(analysis.velocity.length(), 3),
+    );
+    PlotScene { description, marks }
+}
+
+/// A vector is drawn unless both components read as 0.000 m/s.
+fn is_drawn(vector: DVec2) -> bool {
+    vector.x.abs() >= 5e-4 || vector.y.abs() >= 5e-4
+}
+
+/// An arrow from the origin: a shaft line (dashed or dotted by class) and a
+/// solid head, both hidden for a zero vector.
+fn arrow(frame: &Frame, keys: [&'static str; 2], class: &'static str, vector: DVec2) -> [Mark; 2] {
+    let from = frame.to_px(DVec2::ZERO);
+    let to = frame.to_px(vector);
+    let visible = is_drawn(vector);
+    let mut head = PointList::default();
+    let shaft_end = if visible {
+        arrow_head(from, to, &mut head)
+    } else {
+        from
+    };
+    if !visible {
+        head.0 = format!("{0},{1} {0},{1} {0},{1}", px(from.x), px(from.y));
+    }
+    [
+        Mark::new(keys[0], Tag::Line, class)
+            .attr("x1", px(from.x))
+            .attr("y1", px(from.y))
+            .attr("x2", px(shaft_end.x))
+            .attr("y2", px(shaft_end.y))
+            .shown(visible),
+        Mark::new(keys[1], Tag::Polygon, class)
+            .attr("points", head.0)
+            .shown(visible),
+    ]
+}

@@ -1,0 +1,99 @@
+//! Small DOM helpers: element creation, attribute setting, and event
+//! listeners that remove themselves when dropped.
+
+use wasm_bindgen::JsCast;
+use wasm_bindgen::prelude::*;
+use web_sys::{Document, Element, EventTarget};
+
+/// The SVG namespace, for elements inside a plot.
+pub(crate) const SVG_NS: &str = "http://www.w3.org/2000/svg";
+
+/// The page's document.
+pub(crate) fn document() -> Result<Document, JsValue> {
+    web_sys::window()
+        .and_then(|window| window.document())
+        .ok_or_else(|| JsValue::from_str("no document: the widget must run in a page"))
+}
+
+/// A new HTML element with a class (none if empty).
+pub(crate) fn html(document: &Document, tag: &str, class: &str) -> Result<Element, JsValue> {
+    let element = document.create_element(tag)?;
+    if !class.is_empty() {
+        element.set_attribute("class", class)?;
+    }
+    Ok(element)
+}
+
+/// A new SVG element with a class (none if empty).
+pub(crate) fn svg(document: &Document, tag: &str, class: &str) -> Result<Element, JsValue> {
+    let element = document.create_element_ns(Some(SVG_NS), tag)?;
+    if !class.is_empty() {
+        element.set_attribute("class", class)?;
+    }
+    Ok(element)
+}
+
+/// Sets several attributes at once.
+pub(crate) fn set_attrs(element: &Element, attrs: &[(&str, &str)]) -> Result<(), JsValue> {
+    for (name, value) in attrs {
+        element.set_attribute(name, value)?;
+    }
+    Ok(())
+}
+
+/// A new element with text content, appended to `parent`.
+pub(crate) fn append_text(
+    document: &Document,
+    parent: &Element,
+    tag: &str,
+    class: &str,
+    text: &str,
+) -> Result<Element, JsValue> {
+    let element = html(document, tag, class)?;
+    element.set_text_content(Some(text));
+    parent.append_child(&element)?;
+    Ok(element)
+}
+
+/// An event listener owned by Rust: it is removed from its target on drop,
+/// so an unmounted widget leaves nothing behind.
+#[must_use = "the listener is removed as soon as it is dropped"]
+pub(crate) struct Listener {
+    target: EventTarget,
+    event: &'static str,
+    callback: Closure<dyn FnMut(web_sys::Event)>,
+}
+
+impl Listener {
+    /// Listens for `event` on `target`.
+    pub(crate) fn new(
+        target: &EventTarget,
+        event: &'static str,
+        callback: impl FnMut(web_sys::Event) + 'static,
+    ) -> Result<Listener, JsValue> {
+        let callback = Closure::<dyn FnMut(web_sys::Event)>::new(callback);
+        target.add_event_listener_with_callback(event, callback.as_ref().unchecked_ref())?;
+        Ok(Listener {
+            target: target.clone(),
+            event,
+            callback,
+        })
+    }
+}
+
+impl Drop for Listener {
+    fn drop(&mut self) {
+        let _ = self.target.remove_event_listener_with_callback(
+            self.event,
+            self.callback.as_ref().unchecked_ref(),
+        );
+    }
+}
+
+impl std::fmt::Debug for Listener {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Listener")
+            .field("event", &self.event)
+            .finish()
+    }
+}

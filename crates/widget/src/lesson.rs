@@ -1,0 +1,92 @@
+//! The lesson page's hooks into Rust: buttons in the text that set the
+//! experiment, and the exercise answer boxes.
+
+use experiment::exercise::Exercise;
+use wasm_bindgen::JsCast;
+use wasm_bindgen::prelude::*;
+use web_sys::{Element, HtmlInputElement};
+
+use crate::dom::{Listener, document};
+
+thread_local! {
+    /// The page's listeners live as long as the page.
+    static PAGE_LISTENERS: std::cell::RefCell<Vec<Listener>> = const { std::cell::RefCell::new(Vec::new()) };
+}
+
+/// Wires every `button[data-target]` (with `data-state` or
+/// `data-action="halve-dt"`) and every `form.answer-check[data-exercise]` on
+/// the page. Safe to call more than once: the previous wiring is replaced.
+#[wasm_bindgen(js_name = wireLessonPage)]
+pub fn wire_lesson_page() -> Result<(), JsValue> {
+    let document = document()?;
+    let mut listeners = Vec::new();
+    let buttons = document.query_selector_all("button[data-target]")?;
+    for index in 0..buttons.length() {
+        let Some(button) = buttons
+            .item(index)
+            .and_then(|node| node.dyn_into::<Element>().ok())
+        else {
+            continue;
+        };
+        let target = button.clone();
+        listeners.push(Listener::new(&button, "click", move |_| {
+            let Some(id) = target.get_attribute("data-target") else {
+                return;
+            };
+            let Some(host) = document_element(&id) else {
+                return;
+            };
+            let state = target.get_attribute("data-state");
+            let halve = target.get_attribute("data-action").as_deref() == Some("halve-dt");
+            crate::set_mounted_state(&host, state.as_deref(), halve);
+        })?);
+    }
+    let forms = document.query_selector_all("form.answer-check[data-exercise]")?;
+    for index in 0..forms.length() {
+        let Some(form) = forms
+            .item(index)
+            .and_then(|node| node.dyn_into::<Element>().ok())
+        else {
+            continue;
+        };
+        let Some(exercise) = form
+            .get_attribute("data-exercise")
+            .as_deref()
+            .and_then(Exercise::from_number)
+        else {
+            continue;
+        };
+        let target = form.clone();
+        listeners.push(Listener::new(&form, "submit", move |event| {
+            event.prevent_default();
+            check_form(&target, exercise);
+        })?);
+    }
+    PAGE_LISTENERS.with(|page| *page.borrow_mut() = listeners);
+    Ok(())
+}
+
+fn document_element(id: &str) -> Option<Element> {
+    document().ok()?.get_element_by_id(id)
+}
+
+/// Reads the form's fields, judges them and writes the verdict as text.
+fn check_form(form: &Element, exercise: Exercise) {
+    let texts: Vec<String> = exercise
+        .fields()
+        .iter()
+        .map(|(name, _)| {
+            form.query_selector(&format!("input[name=\"{name}\"]"))
+                .ok()
+                .flatten()
+                .and_then(|element| element.dyn_into::<HtmlInputElement>().ok())
+                .map(|input| input.value())
+                .unwrap_or_default()
+        })
+        .collect();
+    let verdict = exercise.check(&texts.iter().map(String::as_str).collect::<Vec<_>>());
+    if let Ok(Some(output)) = form.query_selector(".answer-feedback") {
+        output.set_text_content(Some(verdict.message()));
+        let _ = output.set_attribute("data-verdict", verdict.kind());
+    }
+}

@@ -1,0 +1,64 @@
+/**
+ * @file Loads the experiment's WebAssembly module once per page and defines
+ * the `<jacobian-arm>` element. Everything it shows is computed and formatted
+ * in Rust; this file only connects the element's life cycle to the module.
+ */
+import init, { Widget, wireLessonPage } from '../pkg/jacobian_arm.js';
+
+const base = import.meta.url;
+const STATE_ATTRIBUTES = ['preset', 'q1', 'q2', 'rate1', 'rate2', 'dt'];
+
+/** The one shared module: every element on the page waits for the same load. */
+const ready = init({ module_or_path: new URL('../pkg/jacobian_arm_bg.wasm', base) });
+
+/**
+ * The experiment as a custom element. Its light-DOM content (a static picture
+ * of the default state) shows until the module has started, and stays if it
+ * cannot start.
+ */
+class JacobianArm extends HTMLElement {
+  static observedAttributes = STATE_ATTRIBUTES;
+
+  /** @returns {void} */
+  connectedCallback() {
+    const root = this.shadowRoot ?? this.attachShadow({ mode: 'open' });
+    if (this.widget || this.starting) return;
+    this.starting = true;
+    root.replaceChildren(stylesheet(), document.createElement('slot'));
+    ready.then(
+      () => {
+        this.starting = false;
+        if (!this.isConnected || this.widget) return;
+        root.querySelector('slot')?.remove();
+        this.widget = new Widget(this, root);
+      },
+      (error) => {
+        this.starting = false;
+        this.setAttribute('data-failed', '');
+        console.error('jacobian-arm: the interactive experiment could not start.', error);
+      },
+    );
+  }
+
+  /** @returns {void} */
+  disconnectedCallback() {
+    this.widget?.free();
+    this.widget = undefined;
+  }
+
+  /** @returns {void} */
+  attributeChangedCallback() {
+    this.widget?.attributesChanged();
+  }
+}
+
+/** @returns {HTMLLinkElement} the widget's stylesheet, scoped to the shadow root */
+function stylesheet() {
+  const link = document.createElement('link');
+  link.rel = 'stylesheet';
+  link.href = new URL('../css/widget.css', base).href;
+  return link;
+}
+
+customElements.define('jacobian-arm', JacobianArm);
+ready.then(() => wireLessonPage(), () => {});
