@@ -14,5 +14,8 @@ fn runs_in_a_browser_with_a_document() {
     // global object of a browser page has a `document`.
     let global = js_sys::global();
     let document = js_sys::Reflect::get(&global, &"document".into()).expect("read document");
-    assert!(document.is_object(), "no document: not running in a browser page");
+    assert!(
+        document.is_object(),
+        "no document: not running in a browser page"
+    );
 }

@@ -1,2 +1,161 @@
-//! Build, serve, test and benchmark the lesson.
-fn main() {}
+//! `cargo xtask`: the project's one entry point to build, serve and test the lesson.
+//!
+//! Written in Rust with std and the pinned wasm-bindgen libraries only, so that a fresh clone
+//! needs nothing but cargo to get going; the tasks install the rest (wasm32 target, Chromium,
+//! npm packages) from package registries themselves.
+
+mod checks;
+mod dist;
+mod server;
+mod setup;
+mod site;
+mod util;
+
+use std::net::TcpListener;
+use std::process::ExitCode;
+
+use dist::BuildOptions;
+use util::OrFail;
+
+const USAGE: &str = "\
+usage: cargo xtask <command> [options]
+
+commands:
+  build [--debug]      compile the widget to wasm and assemble the site in dist/
+                       (--debug: debug profile, no wasm-opt; quicker, readable panics)
+  serve [--port N] [--debug]
+                       build, then serve dist/ on http://127.0.0.1:N (default 8000)
+  test                 run every check: rustfmt, clippy, native tests, wasm32 build,
+                       widget tests in headless Chromium, Playwright end-to-end tests
+  help                 show this message
+";
+
+#[derive(Debug, PartialEq, Eq)]
+enum Task {
+    Build { release: bool },
+    Serve { port: u16, release: bool },
+    Test,
+    Help,
+}
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let task = match parse(&args) {
+        Ok(task) => task,
+        Err(message) => {
+            eprintln!("error: {message}\n\n{USAGE}");
+            return ExitCode::from(2);
+        }
+    };
+    let outcome = match task {
+        Task::Help => {
+            print!("{USAGE}");
+            Ok(())
+        }
+        Task::Build { release } => dist::build(BuildOptions { release }).map(|_| ()),
+        Task::Serve { port, release } => serve(port, release),
+        Task::Test => {
+            return if checks::run_all() {
+                ExitCode::SUCCESS
+            } else {
+                ExitCode::FAILURE
+            };
+        }
+    };
+    match outcome {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(error) => {
+            eprintln!("error: {error}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn parse(args: &[String]) -> Result<Task, String> {
+    let Some((command, options)) = args.split_first() else {
+        return Ok(Task::Help);
+    };
+    let mut release = true;
+    let mut port = 8000;
+    let mut options = options.iter();
+    while let Some(option) = options.next() {
+        match (command.as_str(), option.as_str()) {
+            (_, "-h" | "--help") => return Ok(Task::Help),
+            ("build" | "serve", "--debug") => release = false,
+            ("serve", "--port") => {
+                let value = options.next().ok_or("--port needs a number")?;
+                port = value
+                    .parse()
+                    .map_err(|_| format!("--port {value}: not a port number"))?;
+            }
+            _ => return Err(format!("`{command}` does not take `{option}`")),
+        }
+    }
+    match command.as_str() {
+        "build" => Ok(Task::Build { release }),
+        "serve" => Ok(Task::Serve { port, release }),
+        "test" => Ok(Task::Test),
+        "help" | "-h" | "--help" => Ok(Task::Help),
+        other => Err(format!("unknown command `{other}`")),
+    }
+}
+
+fn serve(port: u16, release: bool) -> util::Result<()> {
+    let dist = dist::build(BuildOptions { release })?;
+    let address = format!("127.0.0.1:{port}");
+    let listener = TcpListener::bind(&address).or_fail(
+        || format!("listening on {address}"),
+        "another server may be using that port; pick another with `cargo xtask serve --port N`",
+    )?;
+    util::header(&format!(
+        "serving {} at http://{address}/ (Ctrl-C to stop)",
+        dist.display()
+    ));
+    server::serve_dir(&dist, listener).or_fail(|| "serving".into(), "restart `cargo xtask serve`")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn parse_words(words: &str) -> Result<Task, String> {
+        let args: Vec<String> = words.split_whitespace().map(String::from).collect();
+        parse(&args)
+    }
+
+    #[test]
+    fn commands_and_options_parse() {
+        assert_eq!(parse_words(""), Ok(Task::Help));
+        assert_eq!(parse_words("--help"), Ok(Task::Help));
+        assert_eq!(parse_words("test --help"), Ok(Task::Help));
+        assert_eq!(parse_words("build"), Ok(Task::Build { release: true }));
+        assert_eq!(
+            parse_words("build --debug"),
+            Ok(Task::Build { release: false })
+        );
+        assert_eq!(
+            parse_words("serve"),
+            Ok(Task::Serve {
+                port: 8000,
+                release: true
+            })
+        );
+        assert_eq!(
+            parse_words("serve --port 9001"),
+            Ok(Task::Serve {
+                port: 9001,
+                release: true
+            })
+        );
+        assert_eq!(parse_words("test"), Ok(Task::Test));
+    }
+
+    #[test]
+    fn mistakes_are_reported() {
+        assert!(parse_words("bench").is_err());
+        assert!(parse_words("serve --port").is_err());
+        assert!(parse_words("serve --port eighty").is_err());
+        assert!(parse_words("test --debug").is_err());
+        assert!(parse_words("build --port 1").is_err());
+    }
+}

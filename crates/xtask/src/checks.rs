@@ -1,0 +1,221 @@
+//! `cargo xtask test`: every check the project has, in order, with one summary at the end.
+//!
+//! All steps run even after one fails, so one run shows everything that needs fixing. The last
+//! line is `N passed, N failed` counting steps, which CI reads.
+
+use std::net::TcpListener;
+use std::path::Path;
+use std::process::Command;
+use std::time::{Duration, Instant};
+
+use crate::dist::{self, BuildOptions, WASM_TARGET};
+use crate::server;
+use crate::setup::{self, CHROMEDRIVER};
+use crate::util::{self, Error, OrFail, Result, repo_root, target_dir};
+
+struct Step {
+    name: &'static str,
+    run: fn() -> Result<()>,
+}
+
+const STEPS: &[Step] = &[
+    Step {
+        name: "rustfmt",
+        run: fmt,
+    },
+    Step {
+        name: "clippy (native)",
+        run: clippy_native,
+    },
+    Step {
+        name: "clippy (widget, wasm32)",
+        run: clippy_wasm,
+    },
+    Step {
+        name: "unit and integration tests (native)",
+        run: test_native,
+    },
+    Step {
+        name: "kinematics builds for wasm32",
+        run: check_kinematics_wasm,
+    },
+    Step {
+        name: "widget tests in headless Chromium",
+        run: test_wasm_in_browser,
+    },
+    Step {
+        name: "end-to-end tests (Playwright)",
+        run: e2e,
+    },
+];
+
+/// Runs every step and returns whether all passed.
+pub(crate) fn run_all() -> bool {
+    let started = Instant::now();
+    let mut outcomes = Vec::new();
+    for (index, step) in STEPS.iter().enumerate() {
+        util::header(&format!("[{}/{}] {}", index + 1, STEPS.len(), step.name));
+        let step_started = Instant::now();
+        let outcome = (step.run)();
+        let elapsed = step_started.elapsed();
+        match &outcome {
+            Ok(()) => println!("    ok: {} ({})", step.name, seconds(elapsed)),
+            Err(error) => println!(
+                "    FAILED: {} ({})\n    {error}",
+                step.name,
+                seconds(elapsed)
+            ),
+        }
+        outcomes.push((step.name, elapsed, outcome));
+    }
+
+    println!();
+    util::header(&format!("summary ({})", seconds(started.elapsed())));
+    for (name, elapsed, outcome) in &outcomes {
+        match outcome {
+            Ok(()) => println!("    ok      {name} ({})", seconds(*elapsed)),
+            Err(error) => {
+                println!("    FAILED  {name} ({})", seconds(*elapsed));
+                println!("            {}", error.what);
+                println!("            what to do: {}", error.fix);
+            }
+        }
+    }
+    let failed = outcomes
+        .iter()
+        .filter(|(_, _, outcome)| outcome.is_err())
+        .count();
+    println!("{} passed, {failed} failed", outcomes.len() - failed);
+    failed == 0
+}
+
+fn seconds(duration: Duration) -> String {
+    format!("{:.1}s", duration.as_secs_f64())
+}
+
+fn fmt() -> Result<()> {
+    util::run(
+        util::cargo().args(["fmt", "--all", "--", "--check"]),
+        "run `cargo fmt --all` and commit the result",
+    )
+}
+
+fn clippy_native() -> Result<()> {
+    util::run(
+        util::cargo().args([
+            "clippy",
+            "--workspace",
+            "--all-targets",
+            "--",
+            "-D",
+            "warnings",
+        ]),
+        "fix the clippy findings above (lints come from [workspace.lints] in Cargo.toml); \
+         reproduce with `cargo clippy --workspace --all-targets -- -D warnings`",
+    )
+}
+
+fn clippy_wasm() -> Result<()> {
+    dist::ensure_wasm_target()?;
+    util::run(
+        util::cargo().args([
+            "clippy",
+            "-p",
+            "widget",
+            "--target",
+            WASM_TARGET,
+            "--all-targets",
+            "--",
+            "-D",
+            "warnings",
+        ]),
+        "fix the clippy findings above; reproduce with \
+         `cargo clippy -p widget --target wasm32-unknown-unknown --all-targets -- -D warnings`",
+    )
+}
+
+fn test_native() -> Result<()> {
+    util::run(
+        util::cargo().args(["test", "--workspace"]),
+        "fix the failing tests above; rerun one crate with `cargo test -p CRATE`",
+    )
+}
+
+fn check_kinematics_wasm() -> Result<()> {
+    dist::ensure_wasm_target()?;
+    util::run(
+        util::cargo().args(["check", "-p", "kinematics", "--target", WASM_TARGET]),
+        "kinematics must stay pure Rust that compiles for the browser: remove the \
+         platform-specific code or dependency named above",
+    )
+}
+
+/// `cargo test -p widget --target wasm32-unknown-unknown`, with cargo running each test module
+/// through our pinned wasm-bindgen test runner, which drives Debian's Chromium headless via
+/// ChromeDriver.
+fn test_wasm_in_browser() -> Result<()> {
+    dist::ensure_wasm_target()?;
+    setup::ensure_chromium()?;
+    util::run(
+        util::cargo().args(["build", "-p", "xtask", "--bin", "wasm-bindgen-test-runner"]),
+        "fix the build of crates/xtask/src/bin/wasm-bindgen-test-runner.rs",
+    )?;
+    let runner = target_dir().join("debug/wasm-bindgen-test-runner");
+    let webdriver_json = repo_root().join("tests/e2e/webdriver.json");
+    util::run(
+        util::cargo()
+            .args(["test", "-p", "widget", "--target", WASM_TARGET])
+            .env("CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER", &runner)
+            .env("CHROMEDRIVER", CHROMEDRIVER)
+            .env("WASM_BINDGEN_TEST_WEBDRIVER_JSON", &webdriver_json)
+            // Test modules that do not call `wasm_bindgen_test_configure!` would otherwise run
+            // in Node.js; the widget's tests are about the DOM, so run them all in the browser.
+            .env("WASM_BINDGEN_USE_BROWSER", "1")
+            // The defaults (5 s to start the driver, 20 s per module) are tight for a loaded
+            // two-core CI machine starting Chromium cold.
+            .env("WASM_BINDGEN_TEST_DRIVER_TIMEOUT", "30")
+            .env("WASM_BINDGEN_TEST_TIMEOUT", "120"),
+        "fix the failing wasm tests above; reproduce with `cargo xtask test` or by setting \
+         CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=target/debug/wasm-bindgen-test-runner, \
+         CHROMEDRIVER=/usr/bin/chromedriver and \
+         WASM_BINDGEN_TEST_WEBDRIVER_JSON=tests/e2e/webdriver.json for \
+         `cargo test -p widget --target wasm32-unknown-unknown`",
+    )
+}
+
+/// Builds the site, serves it on an ephemeral loopback port and runs Playwright against it.
+fn e2e() -> Result<()> {
+    let root = repo_root();
+    setup::ensure_chromium()?;
+    setup::ensure_node_modules()?;
+    let dist = dist::build(BuildOptions { release: true })?;
+
+    let listener = TcpListener::bind("127.0.0.1:0").or_fail(
+        || "binding a loopback port for the test server".into(),
+        "check that the loopback interface is up",
+    )?;
+    let address = listener
+        .local_addr()
+        .or_fail(|| "reading the test server's address".into(), "rerun")?;
+    // The server lives until the xtask exits; this is the last step, so nothing outlives it.
+    std::thread::spawn(move || server::serve_dir(&dist, listener));
+    let base_url = format!("http://{address}");
+    util::header(&format!("running Playwright against {base_url}"));
+
+    let playwright = root.join("node_modules/.bin/playwright");
+    if !Path::new(&playwright).is_file() {
+        return Err(Error::new(
+            format!("{} is missing after npm ci", playwright.display()),
+            "check that package.json lists @playwright/test, then run `npm ci`",
+        ));
+    }
+    util::run(
+        Command::new(&playwright)
+            .arg("test")
+            .current_dir(&root)
+            .env("BASE_URL", &base_url),
+        "fix the failing browser tests above (tests/e2e/*.spec.ts); screenshots and traces of \
+         failures are in test-results/. To poke at the page yourself, run `cargo xtask serve` \
+         and open http://127.0.0.1:8000",
+    )
+}

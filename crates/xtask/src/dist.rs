@@ -1,0 +1,407 @@
+//! `cargo xtask build`: compiles the widget to WebAssembly and assembles the static site in
+//! `dist/`.
+//!
+//! Steps: make sure the wasm32 target is installed, build the widget, generate the JavaScript
+//! glue with wasm-bindgen (as a library, so its version is the one pinned in Cargo.toml),
+//! shrink the module with binaryen's wasm-opt from npm when it is there, copy `web/` through
+//! [`crate::site::render_page`], and report sizes.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+
+use crate::site;
+use crate::util::{self, Error, OrFail, Result, header, repo_root, target_dir};
+
+pub(crate) const WASM_TARGET: &str = "wasm32-unknown-unknown";
+/// File stem of the generated glue and module: `pkg/jacobian_arm.js`, `pkg/jacobian_arm_bg.wasm`.
+const OUT_NAME: &str = "jacobian_arm";
+
+/// How to build.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct BuildOptions {
+    /// Release profile and wasm-opt; otherwise a debug build with names and debug assertions,
+    /// which is quicker to build and gives readable panics.
+    pub(crate) release: bool,
+}
+
+/// Builds everything into `dist/` and returns that directory.
+pub(crate) fn build(options: BuildOptions) -> Result<PathBuf> {
+    let root = repo_root();
+    let dist = root.join("dist");
+
+    header("checking the wasm32 target");
+    ensure_wasm_target()?;
+
+    header("building wasm module");
+    let wasm = build_widget(options)?;
+
+    header("generating JavaScript bindings (wasm-bindgen)");
+    // Start from an empty dist/ so files deleted from web/ do not linger in what we serve.
+    if dist.exists() {
+        std::fs::remove_dir_all(&dist).or_fail(
+            || format!("removing old {}", dist.display()),
+            "close anything holding files in dist/ open, or delete dist/ by hand",
+        )?;
+    }
+    let pkg = dist.join("pkg");
+    bindgen(&wasm, &pkg, options)?;
+
+    let module = pkg.join(format!("{OUT_NAME}_bg.wasm"));
+    if options.release {
+        header("optimising wasm module (wasm-opt -Oz)");
+        optimise(&wasm, &module)?;
+    }
+
+    header("copying web/ into dist/");
+    copy_site(&root.join("web"), &dist, &root)?;
+
+    header("sizes (raw / gzip -9)");
+    print_sizes(&dist)?;
+    Ok(dist)
+}
+
+/// Installs the wasm32 target through rustup if it is missing (a fresh CI machine lacks it).
+pub(crate) fn ensure_wasm_target() -> Result<()> {
+    let Some(installed) = util::probe("rustup", &["target", "list", "--installed"]) else {
+        // No rustup: the toolchain came from elsewhere; let cargo report a missing target.
+        println!("    rustup not found; assuming the {WASM_TARGET} target is available");
+        return Ok(());
+    };
+    if installed.lines().any(|line| line.trim() == WASM_TARGET) {
+        println!("    {WASM_TARGET} is installed");
+        return Ok(());
+    }
+    util::run(
+        Command::new("rustup").args(["target", "add", WASM_TARGET]),
+        &format!("run `rustup target add {WASM_TARGET}` yourself and look at its error"),
+    )
+}
+
+fn build_widget(options: BuildOptions) -> Result<PathBuf> {
+    let mut command = util::cargo();
+    command.args(["build", "-p", "widget", "--lib", "--target", WASM_TARGET]);
+    if options.release {
+        command.arg("--release");
+    }
+    util::run(
+        &mut command,
+        "fix the compile errors above in crates/widget (or the crates it uses), then rerun",
+    )?;
+    let profile = if options.release { "release" } else { "debug" };
+    let wasm = target_dir()
+        .join(WASM_TARGET)
+        .join(profile)
+        .join("widget.wasm");
+    if !wasm.is_file() {
+        return Err(Error::new(
+            format!("cargo succeeded but {} is missing", wasm.display()),
+            "make sure crates/widget has `crate-type = [\"cdylib\", \"rlib\"]` in [lib]",
+        ));
+    }
+    Ok(wasm)
+}
+
+fn bindgen(wasm: &Path, pkg: &Path, options: BuildOptions) -> Result<()> {
+    let fix = "the widget must be built with the same wasm-bindgen version as the xtask \
+               (both come from [workspace.dependencies]); run `cargo update -p wasm-bindgen` \
+               if Cargo.lock disagrees";
+    let mut bindgen = wasm_bindgen_cli_support::Bindgen::new();
+    bindgen
+        .input_path(wasm)
+        .out_name(OUT_NAME)
+        .web(true)
+        .or_fail(|| "configuring wasm-bindgen".into(), fix)?
+        .typescript(false)
+        .debug(!options.release)
+        .keep_debug(!options.release)
+        .generate(pkg)
+        .or_fail(|| format!("wasm-bindgen on {}", wasm.display()), fix)?;
+    println!("    wrote {}", pkg.display());
+    Ok(())
+}
+
+/// Runs wasm-opt from npm's binaryen over the generated module, in place.
+///
+/// Debian's binaryen is too old and silently produces a broken module, so only the pinned npm
+/// one is used; without it the build goes on unoptimised rather than failing, because the site
+/// still works, just bigger.
+fn optimise(rustc_output: &Path, module: &Path) -> Result<()> {
+    let root = repo_root();
+    if let Err(error) = crate::setup::ensure_node_modules() {
+        println!("    skipping wasm-opt: {}", error.what);
+        return Ok(());
+    }
+    let wasm_opt = root.join("node_modules/.bin/wasm-opt");
+    if !wasm_opt.is_file() {
+        println!(
+            "    skipping wasm-opt: {} not found (run `npm ci`)",
+            wasm_opt.display()
+        );
+        return Ok(());
+    }
+    // wasm-opt assumes the MVP feature set unless told otherwise, and the module would fail
+    // validation with the newer instructions rustc emits; enable exactly what rustc used.
+    let bytes = std::fs::read(rustc_output).or_fail(
+        || format!("reading {}", rustc_output.display()),
+        "rerun the build",
+    )?;
+    let features = used_features(&bytes);
+    let mut command = Command::new(&wasm_opt);
+    command.arg("-Oz");
+    for feature in &features {
+        match binaryen_flag(feature) {
+            Some(flag) => {
+                command.arg(flag);
+            }
+            None => println!("    note: wasm-opt has no flag for feature `{feature}`"),
+        }
+    }
+    command.arg(module).arg("-o").arg(module);
+    util::run(
+        &mut command,
+        "wasm-opt rejected the module; run `cargo xtask build --debug` to skip it, and report \
+         the feature it names (see `node_modules/.bin/wasm-opt --help`)",
+    )
+}
+
+/// The features listed as used (`+`) in a module's `target_features` custom section.
+pub(crate) fn used_features(wasm: &[u8]) -> Vec<String> {
+    fn leb(bytes: &[u8], at: &mut usize) -> Option<usize> {
+        let mut value = 0usize;
+        for shift in (0..35).step_by(7) {
+            let byte = *bytes.get(*at)?;
+            *at += 1;
+            value |= usize::from(byte & 0x7f) << shift;
+            if byte & 0x80 == 0 {
+                return Some(value);
+            }
+        }
+        None
+    }
+    fn section(bytes: &[u8]) -> Option<&[u8]> {
+        let mut at = 8; // magic and version
+        while at < bytes.len() {
+            let id = bytes[at];
+            at += 1;
+            let size = leb(bytes, &mut at)?;
+            let body = bytes.get(at..at + size)?;
+            at += size;
+            if id == 0 {
+                let mut inner = 0;
+                let name_len = leb(body, &mut inner)?;
+                if body.get(inner..inner + name_len)? == b"target_features" {
+                    return body.get(inner + name_len..);
+                }
+            }
+        }
+        None
+    }
+    let Some(body) = section(wasm) else {
+        return Vec::new();
+    };
+    let mut features = Vec::new();
+    let mut at = 0;
+    let count = leb(body, &mut at).unwrap_or(0);
+    for _ in 0..count {
+        let Some(&prefix) = body.get(at) else { break };
+        at += 1;
+        let Some(len) = leb(body, &mut at) else { break };
+        let Some(name) = body.get(at..at + len) else {
+            break;
+        };
+        at += len;
+        if prefix == b'+' {
+            features.push(String::from_utf8_lossy(name).into_owned());
+        }
+    }
+    features
+}
+
+/// LLVM's feature names (as in `target_features`) to wasm-opt's flags.
+fn binaryen_flag(feature: &str) -> Option<&'static str> {
+    Some(match feature {
+        "atomics" => "--enable-threads",
+        "bulk-memory" => "--enable-bulk-memory",
+        "bulk-memory-opt" => "--enable-bulk-memory-opt",
+        "call-indirect-overlong" => "--enable-call-indirect-overlong",
+        "exception-handling" => "--enable-exception-handling",
+        "extended-const" => "--enable-extended-const",
+        "fp16" => "--enable-fp16",
+        "gc" => "--enable-gc",
+        "memory64" => "--enable-memory64",
+        "multimemory" => "--enable-multimemory",
+        "multivalue" => "--enable-multivalue",
+        "mutable-globals" => "--enable-mutable-globals",
+        "nontrapping-fptoint" => "--enable-nontrapping-float-to-int",
+        "reference-types" => "--enable-reference-types",
+        "relaxed-simd" => "--enable-relaxed-simd",
+        "sign-ext" => "--enable-sign-ext",
+        "simd128" => "--enable-simd",
+        "tail-call" => "--enable-tail-call",
+        _ => return None,
+    })
+}
+
+/// Copies `web/` into `dist/`, rendering HTML pages on the way.
+fn copy_site(web: &Path, dist: &Path, root: &Path) -> Result<()> {
+    let fix = "check the permissions of web/ and dist/";
+    if !web.is_dir() {
+        println!(
+            "    warning: {} does not exist; dist/ holds only pkg/",
+            web.display()
+        );
+        return Ok(());
+    }
+    let mut pages = 0;
+    let mut files = 0;
+    for source in walk(web)? {
+        let relative = source.strip_prefix(web).unwrap_or(&source);
+        let destination = dist.join(relative);
+        if let Some(parent) = destination.parent() {
+            std::fs::create_dir_all(parent)
+                .or_fail(|| format!("creating {}", parent.display()), fix)?;
+        }
+        if source
+            .extension()
+            .is_some_and(|extension| extension == "html")
+        {
+            let html = std::fs::read_to_string(&source).or_fail(
+                || format!("reading {}", source.display()),
+                "save the page as UTF-8",
+            )?;
+            let page = source.strip_prefix(root).unwrap_or(&source);
+            let rendered = site::render_page(page, &html)?;
+            std::fs::write(&destination, rendered)
+                .or_fail(|| format!("writing {}", destination.display()), fix)?;
+            pages += 1;
+        } else {
+            std::fs::copy(&source, &destination)
+                .or_fail(|| format!("copying {}", source.display()), fix)?;
+            files += 1;
+        }
+    }
+    if !dist.join("index.html").is_file() {
+        println!("    warning: web/index.html is missing, so `/` will answer 404");
+    }
+    println!("    {pages} pages rendered, {files} other files copied");
+    Ok(())
+}
+
+/// Every file under `dir`, sorted so output and builds are deterministic.
+pub(crate) fn walk(dir: &Path) -> Result<Vec<PathBuf>> {
+    let mut files = Vec::new();
+    let mut pending = vec![dir.to_path_buf()];
+    while let Some(dir) = pending.pop() {
+        let entries = std::fs::read_dir(&dir).or_fail(
+            || format!("listing {}", dir.display()),
+            "check that it is readable",
+        )?;
+        for entry in entries {
+            let path = entry
+                .or_fail(
+                    || format!("listing {}", dir.display()),
+                    "check that it is readable",
+                )?
+                .path();
+            if path.is_dir() {
+                pending.push(path);
+            } else {
+                files.push(path);
+            }
+        }
+    }
+    files.sort();
+    Ok(files)
+}
+
+fn print_sizes(dist: &Path) -> Result<()> {
+    let files = walk(dist)?;
+    let width = files
+        .iter()
+        .map(|file| {
+            file.strip_prefix(dist)
+                .unwrap_or(file)
+                .display()
+                .to_string()
+                .len()
+        })
+        .max()
+        .unwrap_or(0);
+    let (mut raw_total, mut gzip_total) = (0u64, 0u64);
+    for file in &files {
+        let raw = std::fs::metadata(file).map(|meta| meta.len()).unwrap_or(0);
+        let gzip = gzip_size(file);
+        raw_total += raw;
+        gzip_total += gzip.unwrap_or(0);
+        let name = file
+            .strip_prefix(dist)
+            .unwrap_or(file)
+            .display()
+            .to_string();
+        let gzip = gzip.map_or_else(|| "-".to_string(), |size| size.to_string());
+        println!("    {name:<width$}  {raw:>9}  {gzip:>9}");
+    }
+    println!("    {:<width$}  {raw_total:>9}  {gzip_total:>9}", "total");
+    Ok(())
+}
+
+/// Bytes of `gzip -9` output, the best cheap estimate of what a server would send; `None` if
+/// gzip is not installed (the size report is informational only).
+fn gzip_size(file: &Path) -> Option<u64> {
+    let output = Command::new("gzip")
+        .arg("-9")
+        .arg("-c")
+        .arg(file)
+        .stdin(Stdio::null())
+        .stderr(Stdio::null())
+        .output()
+        .ok()?;
+    output
+        .status
+        .success()
+        .then_some(output.stdout.len() as u64)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A module with only a `target_features` section listing `+a-b`, `-c` and `+sign-ext`.
+    fn module_with_features() -> Vec<u8> {
+        let mut body = Vec::new();
+        let name = b"target_features";
+        body.push(name.len() as u8);
+        body.extend_from_slice(name);
+        body.push(3);
+        for (prefix, feature) in [(b'+', "a-b"), (b'-', "c"), (b'+', "sign-ext")] {
+            body.push(prefix);
+            body.push(feature.len() as u8);
+            body.extend_from_slice(feature.as_bytes());
+        }
+        let mut module = b"\0asm\x01\0\0\0".to_vec();
+        module.push(0);
+        module.push(body.len() as u8);
+        module.extend(body);
+        module
+    }
+
+    #[test]
+    fn used_features_reads_the_plus_entries() {
+        assert_eq!(used_features(&module_with_features()), ["a-b", "sign-ext"]);
+        assert!(used_features(b"\0asm\x01\0\0\0").is_empty());
+        assert!(
+            used_features(b"\0asm\x01\0\0\0\0\xff").is_empty(),
+            "truncated input"
+        );
+    }
+
+    #[test]
+    fn feature_names_map_to_wasm_opt_flags() {
+        assert_eq!(
+            binaryen_flag("nontrapping-fptoint"),
+            Some("--enable-nontrapping-float-to-int")
+        );
+        assert_eq!(binaryen_flag("simd128"), Some("--enable-simd"));
+        assert_eq!(binaryen_flag("made-up"), None);
+    }
+}

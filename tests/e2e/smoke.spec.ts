@@ -1,0 +1,26 @@
+// Smoke test: the lesson's front page loads cleanly under the production security headers.
+import { test, expect, type ConsoleMessage } from '@playwright/test';
+
+test('front page loads with a title, the CSP header and no console errors', async ({ page }) => {
+  const problems: string[] = [];
+  page.on('console', (message: ConsoleMessage) => {
+    if (message.type() === 'error') problems.push(`console.error: ${message.text()}`);
+  });
+  // Uncaught exceptions (including a panic surfacing from the wasm module) land here.
+  page.on('pageerror', (error) => problems.push(`uncaught: ${error.message}`));
+
+  const response = await page.goto('/');
+  expect(response, 'no response for /').not.toBeNull();
+  expect(response!.status()).toBe(200);
+
+  const csp = response!.headers()['content-security-policy'];
+  expect(csp).toContain("default-src 'self'");
+  expect(csp).toContain("script-src 'self' 'wasm-unsafe-eval'");
+  expect(csp).toContain("object-src 'none'");
+  expect(response!.headers()['x-content-type-options']).toBe('nosniff');
+
+  await expect(page).toHaveTitle(/\S/);
+  // Let module scripts and the wasm module finish starting before judging the console.
+  await page.waitForLoadState('networkidle');
+  expect(problems).toEqual([]);
+});
