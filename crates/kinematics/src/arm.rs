@@ -112,8 +112,12 @@ impl Angles {
 
     /// True when the elbow is exactly straight (q₂ = 0) or folded (q₂ = ±π),
     /// as the `f64` values [`Angles::from_degrees`] gives for 0° and ±180°.
+    ///
+    /// Only whole turns up to ±4π count: beyond them the `f64` multiples of π
+    /// drift from the true multiples, so sin q₂ is no longer zero and J has
+    /// full rank (at q₂ = 2⁵²·π, det J ≈ −0.52).
     pub fn is_singular(&self) -> bool {
-        self.elbow % PI == 0.0
+        self.elbow % PI == 0.0 && self.elbow.abs() <= 4.0 * PI
     }
 }
 

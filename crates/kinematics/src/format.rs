@@ -45,21 +45,24 @@ pub fn write_fixed(out: &mut String, value: f64, decimals: u8) {
     }
     let decimals = decimals.min(MAX_DECIMALS);
     let scale = 10u64.pow(u32::from(decimals));
-    // 1e15 · 1e9 overflows u64, so very precise large values are rounded in f64
-    // first; below 2⁵³ the product is exact enough for the digits we print.
-    let scaled = (value.abs() * scale as f64).round();
-    let scaled = if scaled >= u64::MAX as f64 {
-        u64::MAX
-    } else {
-        scaled as u64
-    };
-    if scaled != 0 && value < 0.0 {
+    // The whole part and the fraction are rounded separately: below 10¹⁵ the
+    // whole part fits a u64 and the fraction is exact in f64, whereas
+    // |value| · 10⁹ would overflow u64 for values as small as 2·10¹⁰.
+    let magnitude = value.abs();
+    let whole_part = magnitude.trunc();
+    let mut whole = whole_part as u64;
+    let mut fraction = ((magnitude - whole_part) * scale as f64).round() as u64;
+    if fraction >= scale {
+        whole += 1;
+        fraction -= scale;
+    }
+    if (whole != 0 || fraction != 0) && value < 0.0 {
         out.push('-');
     }
-    push_digits(out, scaled / scale, 1);
+    push_digits(out, whole, 1);
     if decimals > 0 {
         out.push('.');
-        push_digits(out, scaled % scale, usize::from(decimals));
+        push_digits(out, fraction, usize::from(decimals));
     }
 }
 
