@@ -21,8 +21,8 @@ pub enum Singularity {
         /// The unit direction every tip velocity lies along; its first non-zero
         /// component is positive.
         reachable: DVec2,
-        /// The unit direction no rate pair can move the tip along: `reachable`
-        /// turned a quarter-turn counter-clockwise.
+        /// The unit direction no rate pair can move the tip along, perpendicular
+        /// to `reachable`; its first non-zero component is positive.
         lost: DVec2,
     },
 }
@@ -90,7 +90,7 @@ pub fn singularity(arm: &Arm, q: Angles) -> Singularity {
     Singularity::RankOne {
         null_rates: positive_first(row.perp().normalize_or_zero()),
         reachable,
-        lost: reachable.perp(),
+        lost: positive_first(reachable.perp()),
     }
 }
 

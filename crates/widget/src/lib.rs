@@ -8,6 +8,7 @@
 
 mod build;
 mod dom;
+mod embed;
 mod lesson;
 
 use std::cell::RefCell;
@@ -52,6 +53,7 @@ struct Inner {
     announced: String,
     pending_announcement: String,
     listeners: Vec<Listener>,
+    _height_reporter: Option<embed::HeightReporter>,
     frame_callback: Option<Closure<dyn FnMut()>>,
     announce_callback: Option<Closure<dyn FnMut()>>,
 }
@@ -84,7 +86,12 @@ impl Widget {
     #[wasm_bindgen(constructor)]
     pub fn new(host: HtmlElement, root: ShadowRoot) -> Result<Widget, JsValue> {
         let document = document()?;
-        let (controls, notices) = Controls::from_query(&attribute_query(&host));
+        let mut query = attribute_query(&host);
+        if let Some(url_query) = embed::url_query(&host) {
+            query.push('&');
+            query.push_str(&url_query);
+        }
+        let (controls, notices) = Controls::from_query(&query);
         let parts = parts_from_attributes(&host);
         let scene = view(&controls).map_err(|error| JsValue::from_str(&error.to_string()))?;
         let container = html(&document, "div", "widget")?;
@@ -103,6 +110,7 @@ impl Widget {
             announced: String::new(),
             pending_announcement: String::new(),
             listeners: Vec::new(),
+            _height_reporter: embed::HeightReporter::start(&host)?,
             frame_callback: None,
             announce_callback: None,
         }));

@@ -133,8 +133,14 @@ impl Frame {
             Mark::new("axes", Tag::Path, "plot-axis").attr("d", axes.0),
         ];
         let decimals = tick_decimals(self.tick_step);
+        // With many ticks, every other one is labelled (always including 0) so
+        // labels never crowd; the grid keeps every tick.
+        let centre = ticks.len() / 2;
+        let every = if ticks.len() > 7 { 2 } else { 1 };
+        let labelled_tick =
+            |index: usize| ticks.get(index).copied().filter(|_| index.abs_diff(centre) % every == 0);
         for (index, key) in X_TICK_KEYS.into_iter().enumerate() {
-            let tick = ticks.get(index).copied();
+            let tick = labelled_tick(index);
             let at = self.to_px(DVec2::splat(tick.unwrap_or(0.0)));
             marks.push(
                 Mark::new(key, Tag::Text, "tick-label tick-x")
@@ -145,7 +151,7 @@ impl Frame {
             );
         }
         for (index, key) in Y_TICK_KEYS.into_iter().enumerate() {
-            let tick = ticks.get(index).copied();
+            let tick = labelled_tick(index);
             let at = self.to_px(DVec2::splat(tick.unwrap_or(0.0)));
             marks.push(
                 Mark::new(key, Tag::Text, "tick-label tick-y")
