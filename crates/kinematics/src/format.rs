@@ -91,13 +91,25 @@ pub fn write_pair(out: &mut String, value: DVec2, decimals: u8) {
 /// for a reader to recognise what they typed (up to six decimals, trailing
 /// zeros removed).
 pub fn describe_value(value: f64) -> String {
-    let mut text = fixed(value, 6);
+    // A tiny non-zero value keeps up to nine decimals, so a message about it
+    // never claims it was zero.
+    let decimals = if value != 0.0 && value.abs() < 5e-7 {
+        MAX_DECIMALS
+    } else {
+        6
+    };
+    let mut text = fixed(value, decimals);
     if text.contains('.') && value.is_finite() && value.abs() < LIMIT {
         let trimmed = text.trim_end_matches('0').trim_end_matches('.').len();
         text.truncate(trimmed);
     }
-    if text == "-0" {
-        text = "0".to_owned();
+    if text == "0" && value != 0.0 {
+        text = if value < 0.0 {
+            "-0.000000001 or closer to zero"
+        } else {
+            "0.000000001 or closer to zero"
+        }
+        .to_owned();
     }
     text
 }
@@ -162,6 +174,8 @@ mod tests {
         assert_eq!(describe_value(-2.5), "-2.5");
         assert_eq!(describe_value(3.0), "3");
         assert_eq!(describe_value(f64::NAN), "NaN");
-        assert_eq!(describe_value(-1e-9), "0");
+        assert_eq!(describe_value(-1e-9), "-0.000000001");
+        assert_eq!(describe_value(-1e-12), "-0.000000001 or closer to zero");
+        assert_eq!(describe_value(-0.0), "0");
     }
 }

@@ -28,7 +28,11 @@ fn python_check_prints_the_lesson_numbers() {
         Err(e) => panic!("could not run python3 {}: {e}", script.display()),
     };
     let stderr = String::from_utf8_lossy(&output.stderr);
-    assert!(output.status.success(), "check.py failed ({}):\n{stderr}", output.status);
+    assert!(
+        output.status.success(),
+        "check.py failed ({}):\n{stderr}",
+        output.status
+    );
     let stdout = String::from_utf8(output.stdout).expect("check.py prints UTF-8");
     // Normalise only line endings, so a Windows python3 still passes; every other
     // character, including a stray "-0.000000", must match.
