@@ -8,6 +8,14 @@ test('front page loads with a title, the CSP header and no console errors', asyn
   });
   // Uncaught exceptions (including a panic surfacing from the wasm module) land here.
   page.on('pageerror', (error) => problems.push(`uncaught: ${error.message}`));
+  // A missing stylesheet, script or module shows up as an HTTP error, not always as a
+  // console error. The favicon is the browser's own guess, not a link of the page's.
+  page.on('response', (response) => {
+    const url = new URL(response.url());
+    if (response.status() >= 400 && url.pathname !== '/favicon.ico') {
+      problems.push(`HTTP ${response.status()}: ${url.pathname}`);
+    }
+  });
 
   const response = await page.goto('/');
   expect(response, 'no response for /').not.toBeNull();

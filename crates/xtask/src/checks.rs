@@ -3,6 +3,7 @@
 //! All steps run even after one fails, so one run shows everything that needs fixing. The last
 //! line is `N passed, N failed` counting steps, which CI reads.
 
+use std::io::IsTerminal;
 use std::net::TcpListener;
 use std::path::Path;
 use std::process::Command;
@@ -94,10 +95,13 @@ fn seconds(duration: Duration) -> String {
 }
 
 fn fmt() -> Result<()> {
-    util::run(
-        util::cargo().args(["fmt", "--all", "--", "--check"]),
-        "run `cargo fmt --all` and commit the result",
-    )
+    let mut command = util::cargo();
+    command.args(["fmt", "--all", "--", "--check"]);
+    // rustfmt colours its diff even into a log file; keep CI logs readable.
+    if !std::io::stdout().is_terminal() {
+        command.args(["--color", "never"]);
+    }
+    util::run(&mut command, "run `cargo fmt --all` and commit the result")
 }
 
 fn clippy_native() -> Result<()> {
