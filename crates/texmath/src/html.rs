@@ -60,8 +60,24 @@ pub(crate) fn render(html: &str) -> Result<String, MathError> {
                 let decoded = decode_entities(tex);
                 let mathml = convert(&decoded, display).map_err(error)?;
                 out.push_str(&html[copied..i]);
-                out.push_str(&mathml);
                 i = body_end + 2;
+                // Browsers may wrap between an inline <math> and the punctuation
+                // after it, stranding a full stop at the start of a line; a
+                // no-wrap span keeps them together (styled by the page's CSS).
+                let punct = if display {
+                    0
+                } else {
+                    trailing_punctuation(&html[i..])
+                };
+                if punct > 0 {
+                    out.push_str(r#"<span class="tex-nowrap">"#);
+                    out.push_str(&mathml);
+                    out.push_str(&html[i..i + punct]);
+                    out.push_str("</span>");
+                    i += punct;
+                } else {
+                    out.push_str(&mathml);
+                }
                 copied = i;
             }
             b'\\' if matches!(bytes.get(i + 1), Some(b')' | b']')) => {
@@ -138,6 +154,14 @@ fn find_close(bytes: &[u8], mut i: usize, close: u8) -> Option<usize> {
         }
     }
     None
+}
+
+/// Length of the run of closing punctuation at the start of `text`.
+fn trailing_punctuation(text: &str) -> usize {
+    text.len()
+        - text
+            .trim_start_matches(['.', ',', ';', ':', '!', '?', ')', ']', '’', '”'])
+            .len()
 }
 
 /// Formulas sit in HTML source, where `&`, `<` and `>` may be escaped.

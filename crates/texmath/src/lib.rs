@@ -9,7 +9,7 @@
 //! ```
 //! let html = r"<p>The tip moves at \(\dot p = J\dot q\).</p>";
 //! let out = texmath::render_math(html).unwrap();
-//! assert!(out.starts_with("<p>The tip moves at <math>"));
+//! assert!(out.starts_with(r#"<p>The tip moves at <span class="tex-nowrap"><math>"#));
 //! assert!(out.contains(r#"<mover accent="true"><mi>p</mi><mo stretchy="false">˙</mo></mover>"#));
 //! ```
 
@@ -53,6 +53,14 @@ impl std::error::Error for MathError {}
 /// backslashes freely. Inside a formula, `&amp;`, `&lt;` and `&gt;` are read as the
 /// characters they stand for; a literal `<` ends the search for the closing
 /// delimiter (write `\lt`), so a formula left open is reported where it starts.
+///
+/// An inline formula directly followed by closing punctuation (`.` `,` `;` `:`
+/// `!` `?` `)` `]` and closing quotes) is wrapped with that punctuation in
+/// `<span class="tex-nowrap">`, which the page's stylesheet should give
+/// `white-space: nowrap` so the punctuation never starts a line. Display
+/// formulas are `<math display="block">`; `aligned` and `cases` tables carry the
+/// classes `tex-aligned` and `tex-cases` for column alignment (see the lesson's
+/// stylesheet), because MathML Core has no `columnalign`.
 ///
 /// # Errors
 ///

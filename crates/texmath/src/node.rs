@@ -33,6 +33,8 @@ pub(crate) struct Op {
     pub(crate) stretchy: Option<bool>,
     pub(crate) lspace: Option<&'static str>,
     pub(crate) rspace: Option<&'static str>,
+    /// A fixed height, written as equal `minsize` and `maxsize` (for `\bigl(`).
+    pub(crate) size: Option<&'static str>,
 }
 
 impl Op {
@@ -44,6 +46,7 @@ impl Op {
             stretchy: None,
             lspace: None,
             rspace: None,
+            size: None,
         }
     }
 
@@ -301,6 +304,13 @@ fn write_op(out: &mut String, op: &Op) {
     if let Some(r) = op.rspace {
         out.push_str(r#" rspace=""#);
         out.push_str(r);
+        out.push('"');
+    }
+    if let Some(size) = op.size {
+        out.push_str(r#" minsize=""#);
+        out.push_str(size);
+        out.push_str(r#"" maxsize=""#);
+        out.push_str(size);
         out.push('"');
     }
     out.push('>');

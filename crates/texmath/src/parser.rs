@@ -444,6 +444,8 @@ impl<'a> Parser<'a> {
                 })
             }
             "left" => self.parse_left(),
+            "big" | "bigl" | "bigr" | "Big" | "Bigl" | "Bigr" | "bigg" | "biggl" | "biggr"
+            | "Bigg" | "Biggl" | "Biggr" => self.parse_big(name),
             "begin" => {
                 let env = self.raw_group(name)?;
                 self.parse_environment(env)
@@ -477,6 +479,37 @@ impl<'a> Parser<'a> {
                     other.describe()
                 ));
             }
+        }))
+    }
+
+    /// `\bigl(` and friends: one delimiter at a fixed, larger size. These are
+    /// not paired (TeX does not pair them either); the brackets inside still are.
+    fn parse_big(&mut self, name: &str) -> Result<Node> {
+        let (size, class) = match name.strip_suffix('l') {
+            Some(stem) => (stem, Class::Open),
+            None => match name.strip_suffix('r') {
+                Some(stem) => (stem, Class::Close),
+                None => (name, Class::Ord),
+            },
+        };
+        // The heights TeX's plain format gives these sizes, in em.
+        let size = match size {
+            "big" => "1.2em",
+            "Big" => "1.623em",
+            "bigg" => "2.047em",
+            _ => "2.470em",
+        };
+        let text = self
+            .sized_delimiter(name)?
+            .ok_or_else(|| format!("`\\{name}` needs a visible delimiter, not `.`"))?;
+        // Not being first or last in a row, the brackets would otherwise get
+        // an operator's spacing; TeX sets them tight against their contents.
+        Ok(Node::Op(Op {
+            stretchy: Some(true),
+            size: Some(size),
+            lspace: Some("0"),
+            rspace: Some("0"),
+            ..Op::new(text, class)
         }))
     }
 

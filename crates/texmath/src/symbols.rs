@@ -157,6 +157,8 @@ pub(crate) fn symbol(name: &str) -> Option<Node> {
         }),
         "ldots" | "dots" => Node::Op(Op::tight("…")),
         "cdots" => Node::Op(Op::tight("⋯")),
+        "vdots" => Node::Op(Op::tight("⋮")),
+        "ddots" => Node::Op(Op::tight("⋱")),
         "%" | "#" | "&" | "_" | "$" => Node::Op(Op::tight(name)),
         _ => return None,
     };

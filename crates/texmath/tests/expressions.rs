@@ -221,3 +221,22 @@ fn html_delimiter_errors_name_the_line() {
         r"line 1: unknown command `\oops` in formula `\oops`"
     );
 }
+
+#[test]
+fn big_delimiters_have_a_fixed_size() {
+    assert_eq!(
+        inline(r"O\bigl(x\bigr)"),
+        r#"<mi>O</mi><mo stretchy="true" lspace="0" rspace="0" minsize="1.2em" maxsize="1.2em">(</mo><mi>x</mi><mo stretchy="true" lspace="0" rspace="0" minsize="1.2em" maxsize="1.2em">)</mo>"#
+    );
+    assert!(error(r"\bigl.").contains("visible delimiter"));
+}
+
+#[test]
+fn punctuation_after_inline_maths_stays_on_its_line() {
+    assert_eq!(
+        render_math(r"at \(x\). Then \(y\)), and \[z\].").unwrap(),
+        "at <span class=\"tex-nowrap\"><math><mi>x</mi></math>.</span> Then \
+         <span class=\"tex-nowrap\"><math><mi>y</mi></math>),</span> and \
+         <math display=\"block\"><mi>z</mi></math>."
+    );
+}
