@@ -24,13 +24,15 @@ class JacobianArm extends HTMLElement {
     const root = this.shadowRoot ?? this.attachShadow({ mode: 'open' });
     if (this.widget || this.starting) return;
     this.starting = true;
-    root.replaceChildren(stylesheet(), document.createElement('slot'));
+    root.replaceChildren(...stylesheets(), document.createElement('slot'));
     ready.then(
       () => {
         this.starting = false;
         if (!this.isConnected || this.widget) return;
         root.querySelector('slot')?.remove();
         this.widget = new Widget(this, root);
+        if (this.pendingState) this.widget.setState(this.pendingState);
+        this.pendingState = undefined;
       },
       (error) => {
         this.starting = false;
@@ -46,18 +48,31 @@ class JacobianArm extends HTMLElement {
     this.widget = undefined;
   }
 
+  /** @returns {{q1: number, q2: number, rate1: number, rate2: number, dt: number} | undefined} */
+  get state() {
+    return this.widget?.state();
+  }
+
+  /** @param {{q1?: number, q2?: number, rate1?: number, rate2?: number, dt?: number}} value */
+  set state(value) {
+    if (this.widget) this.widget.setState(value);
+    else this.pendingState = value;
+  }
+
   /** @returns {void} */
   attributeChangedCallback() {
     this.widget?.attributesChanged();
   }
 }
 
-/** @returns {HTMLLinkElement} the widget's stylesheet, scoped to the shadow root */
-function stylesheet() {
-  const link = document.createElement('link');
-  link.rel = 'stylesheet';
-  link.href = new URL('../css/widget.css', base).href;
-  return link;
+/** @returns {HTMLLinkElement[]} the widget's stylesheets, scoped to its shadow root */
+function stylesheets() {
+  return ['../css/marks.css', '../css/widget.css'].map((path) => {
+    const link = document.createElement('link');
+    link.rel = 'stylesheet';
+    link.href = new URL(path, base).href;
+    return link;
+  });
 }
 
 customElements.define('jacobian-arm', JacobianArm);

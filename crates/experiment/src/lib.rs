@@ -18,6 +18,7 @@ pub mod exercise;
 pub mod plot;
 mod preset;
 mod readouts;
+mod static_page;
 
 pub use analysis::{Analysis, analyse};
 pub use controls::{
@@ -28,6 +29,7 @@ pub use preset::Preset;
 pub use readouts::{
     READOUT_KEYS, Readout, announcement, jacobian_cells, rank_text, readouts, status_sentence,
 };
+pub use static_page::render_static;
 
 /// Everything the experiment shows for one state.
 #[derive(Clone, Debug, PartialEq)]

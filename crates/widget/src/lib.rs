@@ -143,12 +143,59 @@ impl Widget {
         self.inner.borrow_mut().show_notices(&notices);
     }
 
+    /// The state as a plain object `{ q1, q2, rate1, rate2, dt }` (degrees,
+    /// rad/s, s), the same object `change` events carry as `detail`.
+    pub fn state(&self) -> JsValue {
+        state_object(&self.inner.borrow().controls)
+    }
+
+    /// Sets any of `q1`, `q2`, `rate1`, `rate2`, `dt` from an object; missing
+    /// keys keep their values, bad ones are reported in the notice.
+    #[wasm_bindgen(js_name = setState)]
+    pub fn set_state(&self, value: JsValue) {
+        let mut controls = self.inner.borrow().controls;
+        let mut notices = Vec::new();
+        if !value.is_object() {
+            notices.push(Notice {
+                control: None,
+                message: "The state must be an object such as { q1: 0, q2: 90 }; nothing changed."
+                    .to_owned(),
+            });
+        }
+        for spec in CONTROLS.iter().filter(|_| value.is_object()) {
+            let Ok(field) = js_sys::Reflect::get(&value, &JsValue::from_str(spec.key)) else { continue };
+            if field.is_undefined() {
+                continue;
+            }
+            let (next, notice) = match (field.as_f64(), field.as_string()) {
+                (Some(number), _) => controls.with(spec.id, number),
+                (None, Some(text)) => controls.with_text(spec.id, &text),
+                (None, None) => controls.with_text(spec.id, "(not a number)"),
+            };
+            controls = next;
+            notices.extend(notice);
+        }
+        set_controls(&self.inner, controls, false);
+        self.inner.borrow_mut().show_notices(&notices);
+    }
+
     /// Re-reads the host's state attributes after one of them changed.
     #[wasm_bindgen(js_name = attributesChanged)]
     pub fn attributes_changed(&self) {
         let query = attribute_query(&self.inner.borrow().host);
         self.set_query(&query);
     }
+}
+
+/// `{ q1, q2, rate1, rate2, dt }` as a JavaScript object. Built with
+/// `Reflect` rather than serde: five numbers do not need a serializer.
+fn state_object(controls: &Controls) -> JsValue {
+    let object = js_sys::Object::new();
+    for spec in &CONTROLS {
+        let value = JsValue::from_f64(controls.get(spec.id));
+        let _ = js_sys::Reflect::set(&object, &JsValue::from_str(spec.key), &value);
+    }
+    object.into()
 }
 
 /// The host's state attributes as a query, preset first.
@@ -317,14 +364,14 @@ fn render(inner: &Rc<RefCell<Inner>>) {
     };
     schedule_announcement(inner);
     if fire_change {
-        let (host, query) = {
+        let (host, detail) = {
             let state = inner.borrow();
-            (state.host.clone(), state.controls.to_query())
+            (state.host.clone(), state_object(&state.controls))
         };
         let init = web_sys::CustomEventInit::new();
         init.set_bubbles(true);
         init.set_composed(true);
-        init.set_detail(&JsValue::from_str(&query));
+        init.set_detail(&detail);
         if let Ok(event) = web_sys::CustomEvent::new_with_event_init_dict("change", &init) {
             let _ = host.dispatch_event(&event);
         }

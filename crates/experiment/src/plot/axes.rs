@@ -137,8 +137,12 @@ impl Frame {
         // labels never crowd; the grid keeps every tick.
         let centre = ticks.len() / 2;
         let every = if ticks.len() > 7 { 2 } else { 1 };
-        let labelled_tick =
-            |index: usize| ticks.get(index).copied().filter(|_| index.abs_diff(centre) % every == 0);
+        let labelled_tick = |index: usize| {
+            ticks
+                .get(index)
+                .copied()
+                .filter(|_| index.abs_diff(centre) % every == 0)
+        };
         for (index, key) in X_TICK_KEYS.into_iter().enumerate() {
             let tick = labelled_tick(index);
             let at = self.to_px(DVec2::splat(tick.unwrap_or(0.0)));

@@ -1,0 +1,248 @@
+//! The experiment's scenes for each preset: the lesson's figures in every
+//! readout, marks that behave as the lesson says, and SVG snapshots.
+//!
+//! Refresh the snapshots with `UPDATE_SNAPSHOTS=1 cargo test -p experiment`.
+
+use experiment::plot::svg::render_svg;
+use experiment::{ControlId, Controls, PLOTS, Preset, Scene, render_static, view};
+
+fn scene(preset: Preset) -> Scene {
+    view(&preset.controls()).expect("presets are valid")
+}
+
+fn readouts(scene: &Scene) -> Vec<(&str, &str)> {
+    scene
+        .readouts
+        .iter()
+        .map(|readout| (readout.key, readout.value.as_str()))
+        .collect()
+}
+
+fn mark<'a>(scene: &'a Scene, plot: &str, key: &str) -> &'a experiment::plot::Mark {
+    let index = PLOTS
+        .iter()
+        .position(|spec| spec.key == plot)
+        .expect("plot exists");
+    scene.plots[index]
+        .marks
+        .iter()
+        .find(|mark| mark.key == key)
+        .expect("mark exists")
+}
+
+#[test]
+fn default_state_shows_the_worked_example() {
+    let scene = scene(Preset::WorkedExample);
+    assert_eq!(
+        scene.jacobian,
+        [["-1.000", "-1.000"], ["1.000", "0.000"]].map(|row| row.map(String::from))
+    );
+    assert_eq!(
+        readouts(&scene),
+        [
+            ("tip", "(1.000, 1.000)"),
+            ("shoulder", "(-0.500, 0.500)"),
+            ("elbow", "(0.500, 0.000)"),
+            ("velocity", "(0.000, 0.500)"),
+            ("speed", "0.500"),
+            ("rank", "2 of 2"),
+            ("determinant", "1.000"),
+            ("duration", "0.20"),
+            ("angle-change", "(0.100, -0.100)"),
+            ("linear", "(1.000, 1.100)"),
+            ("exact", "(0.995, 1.100)"),
+            ("error", "0.004999"),
+        ]
+    );
+    assert!(scene.status.starts_with("Full rank"), "{}", scene.status);
+    assert!(scene.status.contains("0.004999 m"), "{}", scene.status);
+    assert_eq!(Controls::default(), Preset::WorkedExample.controls());
+}
+
+#[test]
+fn halving_the_step_quarters_the_error() {
+    let controls = Controls::default().with(ControlId::Duration, 0.1).0;
+    let scene = view(&controls).unwrap();
+    assert_eq!(scene.readout("exact"), Some("(0.999, 1.050)"));
+    assert_eq!(scene.readout("error"), Some("0.001250"));
+    let still = view(&Controls::default().with(ControlId::Duration, 0.0).0).unwrap();
+    assert_eq!(still.readout("error"), Some("0.000000"));
+    assert_eq!(still.readout("exact"), still.readout("tip"));
+}
+
+#[test]
+fn straight_and_folded_arms_lose_a_direction() {
+    let straight = scene(Preset::Straight);
+    assert_eq!(
+        straight.jacobian,
+        [["0.000", "0.000"], ["2.000", "1.000"]].map(|row| row.map(String::from))
+    );
+    assert_eq!(straight.readout("rank"), Some("1 of 2"));
+    assert_eq!(straight.readout("determinant"), Some("0.000"));
+    assert!(straight.status.contains("straight"), "{}", straight.status);
+    assert!(
+        straight.status.contains("(1.000, 0.000)"),
+        "lost direction: {}",
+        straight.status
+    );
+
+    let folded = scene(Preset::Folded);
+    assert_eq!(
+        folded.jacobian,
+        [["0.000", "0.000"], ["0.000", "-1.000"]].map(|row| row.map(String::from))
+    );
+    assert_eq!(folded.readout("rank"), Some("1 of 2"));
+    assert_eq!(folded.readout("tip"), Some("(0.000, 0.000)"));
+    assert!(folded.status.contains("folded"), "{}", folded.status);
+}
+
+#[test]
+fn null_motion_has_no_initial_velocity_but_still_moves() {
+    let scene = scene(Preset::NullMotion);
+    assert_eq!(scene.readout("velocity"), Some("(0.000, 0.000)"));
+    assert_eq!(scene.readout("speed"), Some("0.000"));
+    assert_eq!(scene.readout("exact"), Some("(1.990, 0.000)"));
+    assert_eq!(scene.readout("angle-change"), Some("(0.100, -0.200)"));
+    assert!(
+        !mark(&scene, "velocity", "sum-shaft").visible,
+        "a zero vector draws no arrow"
+    );
+    assert!(!mark(&scene, "velocity", "sum-head").visible);
+    assert!(mark(&scene, "velocity", "shoulder-shaft").visible);
+    assert!(mark(&scene, "velocity", "elbow-head").visible);
+    assert!(scene.plots[1].description.contains("zero, no arrow"));
+    assert!(scene.status.contains("(0.447, -0.894)"), "{}", scene.status);
+}
+
+#[test]
+fn every_mark_stays_inside_its_frame() {
+    // Fast rates held for a long step throw the linear prediction far out.
+    let mut controls = Preset::Straight.controls();
+    for (id, value) in [
+        (ControlId::ShoulderRate, 2.0),
+        (ControlId::ElbowRate, 2.0),
+        (ControlId::Duration, 1.0),
+    ] {
+        controls = controls.with(id, value).0;
+    }
+    let scene = view(&controls).unwrap();
+    assert_eq!(scene.readout("linear"), Some("(2.000, 6.000)"));
+    for plot in &scene.plots {
+        let frame = plot.marks.iter().find(|mark| mark.key == "frame").unwrap();
+        let number = |mark: &experiment::plot::Mark, name: &str| {
+            mark.attrs
+                .iter()
+                .find(|(key, _)| *key == name)
+                .map(|(_, value)| value.parse::<f64>().unwrap())
+        };
+        let (left, top) = (number(frame, "x").unwrap(), number(frame, "y").unwrap());
+        let (right, bottom) = (
+            left + number(frame, "width").unwrap(),
+            top + number(frame, "height").unwrap(),
+        );
+        assert_eq!(right - left, bottom - top, "square plot area");
+        for mark in plot
+            .marks
+            .iter()
+            .filter(|mark| mark.class.starts_with("mark-"))
+        {
+            for (x_name, y_name) in [("cx", "cy"), ("x1", "y1"), ("x2", "y2"), ("x", "y")] {
+                if let (Some(x), Some(y)) = (number(mark, x_name), number(mark, y_name)) {
+                    assert!(
+                        (left - 8.0..=right + 8.0).contains(&x),
+                        "{} {x_name}={x}",
+                        mark.key
+                    );
+                    assert!(
+                        (top - 8.0..=bottom + 8.0).contains(&y),
+                        "{} {y_name}={y}",
+                        mark.key
+                    );
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn ranges_do_not_change_on_every_small_move() {
+    // Sweep the shoulder rate in slider steps: the velocity plot's range may
+    // change only a few times across the whole track.
+    let mut changes = 0;
+    let mut last = None;
+    for step in 0..=80 {
+        let rate = -2.0 + f64::from(step) * 0.05;
+        let controls = Controls::default().with(ControlId::ShoulderRate, rate).0;
+        let scene = view(&controls).unwrap();
+        let range = mark(&scene, "velocity", "frame").attrs.clone();
+        let ticks = mark(&scene, "velocity", "x-tick-0").text.clone();
+        if last.as_ref() != Some(&(range.clone(), ticks.clone())) {
+            changes += 1;
+            last = Some((range, ticks));
+        }
+    }
+    assert!(
+        changes <= 8,
+        "velocity range changed {changes} times over 81 slider steps"
+    );
+}
+
+#[test]
+fn marks_keep_the_same_keys_in_every_state() {
+    let reference = scene(Preset::WorkedExample);
+    for preset in Preset::ALL {
+        let other = scene(preset);
+        for (a, b) in reference.plots.iter().zip(&other.plots) {
+            let keys = |plot: &experiment::PlotScene| {
+                plot.marks
+                    .iter()
+                    .map(|mark| {
+                        (
+                            mark.key,
+                            mark.attrs.iter().map(|(name, _)| *name).collect::<Vec<_>>(),
+                        )
+                    })
+                    .collect::<Vec<_>>()
+            };
+            assert_eq!(keys(a), keys(b), "{preset:?}");
+        }
+    }
+}
+
+#[test]
+fn no_text_shows_nan_or_negative_zero() {
+    for preset in Preset::ALL {
+        let html = render_static(&preset.controls()).unwrap();
+        assert!(!html.contains("NaN"), "{preset:?}");
+        assert!(!html.contains("-0.000"), "{preset:?}");
+    }
+}
+
+#[test]
+fn svg_snapshots() {
+    let directory = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/snapshots");
+    let update = std::env::var_os("UPDATE_SNAPSHOTS").is_some();
+    let mut mismatches = Vec::new();
+    for preset in Preset::ALL {
+        let scene = scene(preset);
+        for (spec, plot) in PLOTS.iter().zip(&scene.plots) {
+            let path = directory.join(format!("{}-{}.svg", preset.key(), spec.key));
+            let actual = render_svg(spec, plot);
+            if update {
+                std::fs::write(&path, &actual).unwrap();
+                continue;
+            }
+            match std::fs::read_to_string(&path) {
+                Ok(expected) if expected == actual => {}
+                _ => {
+                    std::fs::write(path.with_extension("changed.svg"), &actual).unwrap();
+                    mismatches.push(path.display().to_string());
+                }
+            }
+        }
+    }
+    assert!(
+        mismatches.is_empty(),
+        "snapshots differ (see *.changed.svg): {mismatches:?}"
+    );
+}
