@@ -216,10 +216,29 @@ impl Node {
                 out.push_str("</mo></mover>");
             }
             Node::Table { align, rows } => {
-                match align {
-                    Align::Center => out.push_str("<mtable>"),
-                    Align::RightLeft => out.push_str(r#"<mtable class="tex-aligned">"#),
-                    Align::Left => out.push_str(r#"<mtable class="tex-cases">"#),
+                // Chromium aligns cells only through CSS (the class); Firefox and
+                // Safari also read the older columnalign attribute, which MathML
+                // Core leaves out but which does no harm where it is ignored.
+                let columns = rows.iter().map(Vec::len).max().unwrap_or(0);
+                let (class, pattern) = match align {
+                    Align::Center => (None, ["center", "center"]),
+                    Align::RightLeft => (Some("tex-aligned"), ["right", "left"]),
+                    Align::Left => (Some("tex-cases"), ["left", "left"]),
+                };
+                match class {
+                    None => out.push_str("<mtable>"),
+                    Some(class) => {
+                        out.push_str(r#"<mtable class=""#);
+                        out.push_str(class);
+                        out.push_str(r#"" columnalign=""#);
+                        for c in 0..columns {
+                            if c > 0 {
+                                out.push(' ');
+                            }
+                            out.push_str(pattern[c % 2]);
+                        }
+                        out.push_str(r#"">"#);
+                    }
                 }
                 for row in rows {
                     out.push_str("<mtr>");

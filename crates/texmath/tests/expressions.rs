@@ -155,7 +155,7 @@ fn aligned_rows_carry_a_class_and_infix_relations() {
     let out = inline(r"\begin{aligned} x &= 1 \\ &= 2 \end{aligned}");
     assert_eq!(
         out,
-        r#"<mtable class="tex-aligned"><mtr><mtd><mi>x</mi></mtd><mtd><mo form="infix">=</mo><mn>1</mn></mtd></mtr><mtr><mtd></mtd><mtd><mo form="infix">=</mo><mn>2</mn></mtd></mtr></mtable>"#
+        r#"<mtable class="tex-aligned" columnalign="right left"><mtr><mtd><mi>x</mi></mtd><mtd><mo form="infix">=</mo><mn>1</mn></mtd></mtr><mtr><mtd></mtd><mtd><mo form="infix">=</mo><mn>2</mn></mtd></mtr></mtable>"#
     );
 }
 
