@@ -214,7 +214,8 @@ impl Controls {
                 }),
             );
         }
-        let clamped = value.clamp(spec.min, spec.max);
+        // Not `f64::clamp`: its panic message would pull float formatting into the module.
+        let clamped = value.max(spec.min).min(spec.max);
         let mut next = self;
         next.values[id.index()] = clamped;
         let notice = (clamped != value).then(|| Notice {

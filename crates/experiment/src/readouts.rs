@@ -155,16 +155,23 @@ pub fn status_sentence(analysis: &Analysis) -> String {
             } else {
                 "folded (q₂ = ±180°)"
             };
-            let drift = step.exact.distance(step.start);
+            let drift = fixed(step.exact.distance(step.start), 6);
+            let rates_are_null = analysis.velocity.length() < 5e-4;
+            let motion = if rates_are_null {
+                format!(
+                    "The current rates are such a pair: the tip starts at rest, yet over \
+                     {duration} s it moves {drift} m, because J changes as the arm turns."
+                )
+            } else {
+                format!("Over {duration} s the current rates move the tip {drift} m.")
+            };
             format!(
                 "Rank 1: the arm is {shape}, so both columns of J lie along {} and no choice of \
                  rates moves the tip along {} at this instant. Rates along {} rad/s give zero tip \
-                 velocity, yet a null-space pair held for a finite step still moves the tip: over \
-                 {duration} s the current rates move it {} m.",
+                 velocity. {motion}",
                 pair(reachable, 3),
                 pair(lost, 3),
                 pair(null_rates, 3),
-                fixed(drift, 6)
             )
         }
     }

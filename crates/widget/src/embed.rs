@@ -3,7 +3,10 @@
 
 use wasm_bindgen::JsCast;
 use wasm_bindgen::prelude::*;
-use web_sys::{Element, HtmlElement, ResizeObserver};
+use web_sys::{HtmlElement, ResizeObserver};
+
+/// Space kept below the widget inside the frame, in CSS pixels.
+const BOTTOM_MARGIN: i32 = 16;
 
 /// The message type the parent page listens for.
 pub(crate) const HEIGHT_MESSAGE: &str = "jacobian-arm:height";
@@ -29,26 +32,31 @@ impl HeightReporter {
         if !host.has_attribute("post-height") {
             return Ok(None);
         }
-        let Some(window) = web_sys::window() else { return Ok(None) };
+        let Some(window) = web_sys::window() else {
+            return Ok(None);
+        };
         let parent = match window.parent()? {
             Some(parent) if !js_sys::Object::is(&parent, &window) => parent,
             _ => return Ok(None),
         };
-        let measured: Element = host.clone().unchecked_into();
+        let measured = host.clone();
         let callback = Closure::<dyn FnMut(js_sys::Array, ResizeObserver)>::new(move |_, _| {
-            let document_height = web_sys::window()
-                .and_then(|window| window.document())
-                .and_then(|document| document.document_element())
-                .map(|root| root.scroll_height())
-                .unwrap_or_else(|| measured.scroll_height());
+            // The content's own bottom edge, not the document's scroll height:
+            // that never drops below the frame's current height, so a frame
+            // once made tall could never shrink again.
+            let document_height = measured.offset_top() + measured.offset_height() + BOTTOM_MARGIN;
             let message = js_sys::Object::new();
             let _ = js_sys::Reflect::set(&message, &"type".into(), &HEIGHT_MESSAGE.into());
-            let _ = js_sys::Reflect::set(&message, &"height".into(), &JsValue::from(document_height));
+            let _ =
+                js_sys::Reflect::set(&message, &"height".into(), &JsValue::from(document_height));
             let _ = parent.post_message(&message, "*");
         });
         let observer = ResizeObserver::new(callback.as_ref().unchecked_ref())?;
         observer.observe(host);
-        Ok(Some(HeightReporter { observer, _callback: callback }))
+        Ok(Some(HeightReporter {
+            observer,
+            _callback: callback,
+        }))
     }
 }
 

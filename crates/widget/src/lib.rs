@@ -36,7 +36,9 @@ pub struct Widget {
 
 impl std::fmt::Debug for Widget {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("Widget").field("query", &self.query()).finish()
+        f.debug_struct("Widget")
+            .field("query", &self.query())
+            .finish()
     }
 }
 
@@ -50,6 +52,9 @@ struct Inner {
     /// Whether the next render came from the reader and should fire `change`.
     user_change: bool,
     announce_timer: Option<i32>,
+    /// Each number field's value when the current edit began, restored if the
+    /// edit ends in text that is not a number.
+    edit_origin: [Option<f64>; 5],
     announced: String,
     pending_announcement: String,
     listeners: Vec<Listener>,
@@ -107,6 +112,7 @@ impl Widget {
             frame_pending: false,
             user_change: false,
             announce_timer: None,
+            edit_origin: [None; 5],
             announced: String::new(),
             pending_announcement: String::new(),
             listeners: Vec::new(),
@@ -163,7 +169,9 @@ impl Widget {
             });
         }
         for spec in CONTROLS.iter().filter(|_| value.is_object()) {
-            let Ok(field) = js_sys::Reflect::get(&value, &JsValue::from_str(spec.key)) else { continue };
+            let Ok(field) = js_sys::Reflect::get(&value, &JsValue::from_str(spec.key)) else {
+                continue;
+            };
             if field.is_undefined() {
                 continue;
             }
@@ -262,6 +270,7 @@ fn attach_listeners(inner: &Rc<RefCell<Inner>>) -> Result<(), JsValue> {
                 state.controls = controls;
                 state.user_change = true;
                 state.write_number(id);
+                state.write_value_text(id);
             }
             schedule_frame(&inner);
         })?);
@@ -274,6 +283,11 @@ fn attach_listeners(inner: &Rc<RefCell<Inner>>) -> Result<(), JsValue> {
             let Some(inner) = weak.upgrade() else { return };
             let text = number.value();
             let (controls, notice) = inner.borrow().controls.with_text(id, &text);
+            {
+                let mut state = inner.borrow_mut();
+                let current = state.controls.get(id);
+                state.edit_origin[id.index()].get_or_insert(current);
+            }
             if notice.is_none() {
                 {
                     let mut state = inner.borrow_mut();
@@ -289,7 +303,10 @@ fn attach_listeners(inner: &Rc<RefCell<Inner>>) -> Result<(), JsValue> {
         listeners.push(Listener::new(&number.clone(), "change", move |_| {
             let Some(inner) = weak.upgrade() else { return };
             let text = number.value();
-            let (controls, notice) = inner.borrow().controls.with_text(id, &text);
+            let origin = inner.borrow_mut().edit_origin[id.index()].take();
+            let current = inner.borrow().controls;
+            let base = origin.map_or(current, |value| current.with(id, value).0);
+            let (controls, notice) = base.with_text(id, &text);
             {
                 let mut state = inner.borrow_mut();
                 state.user_change |= controls != state.controls;
@@ -477,14 +494,20 @@ impl Inner {
     }
 
     fn write_slider(&self, id: ControlId) {
-        let value = self.controls.get(id);
         let slider = &self.elements.sliders[id.index()];
-        slider.set_value(&kinematics::format::fixed(value, 6));
+        slider.set_value(&kinematics::format::fixed(self.controls.get(id), 6));
+        self.write_value_text(id);
+    }
+
+    /// What a screen reader says for the slider: the exact value and its unit.
+    fn write_value_text(&self, id: ControlId) {
         let spec = id.spec();
-        let _ = slider.set_attribute(
-            "aria-valuetext",
-            &format!("{} {}", spec.format(value), spec.unit_spoken),
+        let text = format!(
+            "{} {}",
+            spec.format(self.controls.get(id)),
+            spec.unit_spoken
         );
+        let _ = self.elements.sliders[id.index()].set_attribute("aria-valuetext", &text);
     }
 
     fn write_number(&self, id: ControlId) {

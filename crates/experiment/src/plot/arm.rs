@@ -39,8 +39,8 @@ pub const SPEC: PlotSpec = PlotSpec {
 };
 
 /// Half the side of the step squares, in user units.
-const LINEAR_HALF: f64 = 7.0;
-const EXACT_HALF: f64 = 4.5;
+const LINEAR_HALF: f64 = 8.0;
+const EXACT_HALF: f64 = 3.5;
 
 fn scene(analysis: &Analysis) -> PlotScene {
     let step = &analysis.step;
@@ -68,8 +68,10 @@ fn scene(analysis: &Analysis) -> PlotScene {
         line("fore-link", "mark-link", elbow, tip),
         circle("shoulder-joint", "mark-joint", shoulder, 5.0),
         circle("elbow-joint", "mark-joint", elbow, 4.0),
+        // The tip dot is drawn first and larger than the exact square, so a
+        // rim of it shows even when the step has not moved the tip.
+        circle("tip", "mark-tip", tip, 6.0),
         square("exact", "mark-exact", exact, EXACT_HALF),
-        circle("tip", "mark-tip", tip, 5.0),
         square("linear", "mark-linear", linear, LINEAR_HALF),
     ]);
 
