@@ -2,14 +2,34 @@
  * @file Loads the experiment's WebAssembly module once per page and defines
  * the `<jacobian-arm>` element. Everything it shows is computed and formatted
  * in Rust; this file only connects the element's life cycle to the module.
+ *
+ * The block between the `standalone` markers is swapped by the build for
+ * inlined module bytes and styles in jacobian-arm-standalone.html.
  */
+// standalone: begin
 import init, { Widget, wireLessonPage } from '../pkg/jacobian_arm.js';
 
-const base = import.meta.url;
+const wasmSource = new URL('../pkg/jacobian_arm_bg.wasm', import.meta.url);
+
+/**
+ * Adds the widget's stylesheets to its shadow root.
+ * @param {ShadowRoot} root
+ * @returns {HTMLLinkElement[]} elements to put in the root
+ */
+function styleShadowRoot(root) {
+  return ['../css/marks.css', '../css/widget.css'].map((path) => {
+    const link = root.ownerDocument.createElement('link');
+    link.rel = 'stylesheet';
+    link.href = new URL(path, import.meta.url).href;
+    return link;
+  });
+}
+// standalone: end
+
 const STATE_ATTRIBUTES = ['preset', 'q1', 'q2', 'rate1', 'rate2', 'dt'];
 
 /** The one shared module: every element on the page waits for the same load. */
-const ready = init({ module_or_path: new URL('../pkg/jacobian_arm_bg.wasm', base) });
+const ready = init({ module_or_path: wasmSource });
 
 /**
  * The experiment as a custom element. Its light-DOM content (a static picture
@@ -24,7 +44,7 @@ class JacobianArm extends HTMLElement {
     const root = this.shadowRoot ?? this.attachShadow({ mode: 'open' });
     if (this.widget || this.starting) return;
     this.starting = true;
-    root.replaceChildren(...stylesheets(), document.createElement('slot'));
+    root.replaceChildren(...styleShadowRoot(root), document.createElement('slot'));
     ready.then(
       () => {
         this.starting = false;
@@ -63,16 +83,6 @@ class JacobianArm extends HTMLElement {
   attributeChangedCallback() {
     this.widget?.attributesChanged();
   }
-}
-
-/** @returns {HTMLLinkElement[]} the widget's stylesheets, scoped to its shadow root */
-function stylesheets() {
-  return ['../css/marks.css', '../css/widget.css'].map((path) => {
-    const link = document.createElement('link');
-    link.rel = 'stylesheet';
-    link.href = new URL(path, base).href;
-    return link;
-  });
 }
 
 customElements.define('jacobian-arm', JacobianArm);

@@ -55,6 +55,13 @@ pub(crate) fn build(options: BuildOptions) -> Result<PathBuf> {
     header("copying web/ into dist/");
     copy_site(&root.join("web"), &dist, &root)?;
 
+    header("writing the standalone page (everything inlined)");
+    crate::standalone::write(&dist)?;
+    println!(
+        "    wrote {}",
+        dist.join("jacobian-arm-standalone.html").display()
+    );
+
     header("sizes (raw / gzip -9)");
     print_sizes(&dist)?;
     Ok(dist)

@@ -9,6 +9,7 @@ mod dist;
 mod server;
 mod setup;
 mod site;
+mod standalone;
 mod util;
 
 use std::net::TcpListener;

@@ -1,9 +1,12 @@
 //! Turns the HTML sources in `web/` into the pages that ship in `dist/`.
 //!
-//! Today a page passes through unchanged except for include directives,
-//! `<!-- include: relative/path/from/repo/root -->`, which are replaced by the named file's text,
-//! HTML-escaped, so that a lesson page can show real source code that can never drift from the
-//! code that is compiled.
+//! A page passes through unchanged except for three things:
+//! - include directives, `<!-- include: relative/path/from/repo/root -->`, replaced by the named
+//!   file's text, HTML-escaped, so a page shows real source code that cannot drift from the code
+//!   that is compiled;
+//! - `<!-- experiment: static -->`, replaced by a static picture of the experiment's default
+//!   state, drawn by the same view model as the live widget;
+//! - TeX between `\( \)` or `\[ \]`, turned into MathML by `texmath`.
 
 use std::path::{Component, Path};
 
@@ -15,7 +18,31 @@ const INCLUDE: &str = "include:";
 
 /// Renders one page. `path` names the page (relative to the repo root) for error messages.
 pub(crate) fn render_page(path: &Path, html: &str) -> Result<String> {
-    expand_includes(&repo_root(), path, html)
+    let html = texmath::render_math(html).map_err(|error| {
+        Error::new(
+            format!("{}: {error}", path.display()),
+            "write maths as TeX between \\( \\) or \\[ \\] using only the commands texmath \
+             supports (crates/texmath/src/symbols.rs, parser.rs); fix the formula on that line",
+        )
+    })?;
+    expand_includes(&repo_root(), path, &html)
+}
+
+/// The directive replaced by a static picture of the experiment's default
+/// state, for readers whose browser cannot run the widget.
+const STATIC_EXPERIMENT: &str = "experiment: static";
+
+/// The static picture, rendered by the same view model as the live widget.
+fn static_experiment(page: &Path) -> Result<String> {
+    experiment::render_static(&experiment::Controls::default()).map_err(|error| {
+        Error::new(
+            format!(
+                "{}: the default state cannot be drawn: {error}",
+                page.display()
+            ),
+            "the defaults in crates/experiment/src/controls.rs must describe a valid arm",
+        )
+    })
 }
 
 /// Replaces every include directive in `html` with the escaped content of the file it names,
@@ -34,6 +61,7 @@ pub(crate) fn expand_includes(root: &Path, page: &Path, html: &str) -> Result<St
         let body = after_open[..end].trim();
         match body.strip_prefix(INCLUDE) {
             Some(target) => out.push_str(&escape_html(&read_include(root, page, target.trim())?)),
+            None if body == STATIC_EXPERIMENT => out.push_str(&static_experiment(page)?),
             None => {
                 out.push_str(&rest[start..start + COMMENT_OPEN.len() + end + COMMENT_CLOSE.len()])
             }
