@@ -1,15 +1,37 @@
 /**
- * @file Loads the experiment's WebAssembly module once per page and defines
- * the `<jacobian-arm>` element. Everything it shows is computed and formatted
- * in Rust; this file only connects the element's life cycle to the module.
+ * @file Loads the experiment's WebAssembly module and defines the
+ * `<jacobian-arm>` element. Everything it shows is computed and formatted in
+ * Rust; this file only connects the element's life cycle to the module.
+ *
+ * The module is fetched and compiled once per page. Each element gets its own
+ * instance of it, so a fault in one experiment cannot stop another.
  *
  * The block between the `standalone` markers is swapped by the build for
  * inlined module bytes and styles in jacobian-arm-standalone.html.
  */
 // standalone: begin
-import init, { Widget, wireLessonPage } from '../pkg/jacobian_arm.js';
+const glueUrl = new URL('../pkg/jacobian_arm.js', import.meta.url).href;
+const wasmUrl = new URL('../pkg/jacobian_arm_bg.wasm', import.meta.url);
 
-const wasmSource = new URL('../pkg/jacobian_arm_bg.wasm', import.meta.url);
+/** @returns {Promise<WebAssembly.Module>} the module, compiled once for the page */
+async function compileModule() {
+  try {
+    return await WebAssembly.compileStreaming(fetch(wasmUrl));
+  } catch {
+    // Servers that do not send application/wasm still get a working widget.
+    const response = await fetch(wasmUrl);
+    return WebAssembly.compile(await response.arrayBuffer());
+  }
+}
+
+/**
+ * The bindings for one more instance: a fresh copy of the glue module, so
+ * each copy holds its own instance.
+ * @param {number} index
+ */
+function loadGlue(index) {
+  return import(index === 0 ? glueUrl : `${glueUrl}?instance=${index}`);
+}
 
 /**
  * Adds the widget's stylesheets to its shadow root.
@@ -28,8 +50,16 @@ function styleShadowRoot(root) {
 
 const STATE_ATTRIBUTES = ['preset', 'q1', 'q2', 'rate1', 'rate2', 'dt'];
 
-/** The one shared module: every element on the page waits for the same load. */
-const ready = init({ module_or_path: wasmSource });
+let compiled;
+let instances = 0;
+
+/** @returns {Promise<object>} initialised bindings of a new instance */
+async function instantiate() {
+  compiled ??= compileModule();
+  const glue = await loadGlue(instances++);
+  await glue.default({ module_or_path: await compiled });
+  return glue;
+}
 
 /**
  * The experiment as a custom element. Its light-DOM content (a static picture
@@ -45,14 +75,15 @@ class JacobianArm extends HTMLElement {
     if (this.widget || this.starting) return;
     this.starting = true;
     root.replaceChildren(...styleShadowRoot(root), document.createElement('slot'));
-    ready.then(
-      () => {
+    instantiate().then(
+      (glue) => {
         this.starting = false;
         if (!this.isConnected || this.widget) return;
         root.querySelector('slot')?.remove();
-        this.widget = new Widget(this, root);
+        this.widget = new glue.Widget(this, root);
         if (this.pendingState) this.widget.setState(this.pendingState);
         this.pendingState = undefined;
+        lessonPageReady ??= glue.wireLessonPage();
       },
       (error) => {
         this.starting = false;
@@ -85,5 +116,7 @@ class JacobianArm extends HTMLElement {
   }
 }
 
+/** Set once the lesson page's buttons and answer boxes are wired. */
+let lessonPageReady;
+
 customElements.define('jacobian-arm', JacobianArm);
-ready.then(() => wireLessonPage(), () => {});

@@ -5,9 +5,6 @@ use wasm_bindgen::JsCast;
 use wasm_bindgen::prelude::*;
 use web_sys::{HtmlElement, ResizeObserver};
 
-/// Space kept below the widget inside the frame, in CSS pixels.
-const BOTTOM_MARGIN: i32 = 16;
-
 /// The message type the parent page listens for.
 pub(crate) const HEIGHT_MESSAGE: &str = "jacobian-arm:height";
 
@@ -39,12 +36,18 @@ impl HeightReporter {
             Some(parent) if !js_sys::Object::is(&parent, &window) => parent,
             _ => return Ok(None),
         };
-        let measured = host.clone();
         let callback = Closure::<dyn FnMut(js_sys::Array, ResizeObserver)>::new(move |_, _| {
-            // The content's own bottom edge, not the document's scroll height:
-            // that never drops below the frame's current height, so a frame
-            // once made tall could never shrink again.
-            let document_height = measured.offset_top() + measured.offset_height() + BOTTOM_MARGIN;
+            // The root element's own height, not its scroll height: that never
+            // drops below the frame's current height, so a frame once made tall
+            // could never shrink again.
+            let Some(root) = web_sys::window()
+                .and_then(|window| window.document())
+                .and_then(|document| document.document_element())
+                .and_then(|root| root.dyn_into::<HtmlElement>().ok())
+            else {
+                return;
+            };
+            let document_height = root.offset_height();
             let message = js_sys::Object::new();
             let _ = js_sys::Reflect::set(&message, &"type".into(), &HEIGHT_MESSAGE.into());
             let _ =
@@ -52,7 +55,11 @@ impl HeightReporter {
             let _ = parent.post_message(&message, "*");
         });
         let observer = ResizeObserver::new(callback.as_ref().unchecked_ref())?;
-        observer.observe(host);
+        // Watching the whole document also catches changes outside the widget.
+        match document_root() {
+            Some(root) => observer.observe(&root),
+            None => observer.observe(host),
+        }
         Ok(Some(HeightReporter {
             observer,
             _callback: callback,
@@ -64,4 +71,8 @@ impl Drop for HeightReporter {
     fn drop(&mut self) {
         self.observer.disconnect();
     }
+}
+
+fn document_root() -> Option<web_sys::Element> {
+    web_sys::window()?.document()?.document_element()
 }

@@ -2,6 +2,7 @@
 //! experiment, and the exercise answer boxes.
 
 use experiment::exercise::Exercise;
+use experiment::{CONTROLS, ControlId, Controls};
 use wasm_bindgen::JsCast;
 use wasm_bindgen::prelude::*;
 use web_sys::{Element, HtmlInputElement};
@@ -38,7 +39,7 @@ pub fn wire_lesson_page() -> Result<(), JsValue> {
             };
             let state = target.get_attribute("data-state");
             let halve = target.get_attribute("data-action").as_deref() == Some("halve-dt");
-            crate::set_mounted_state(&host, state.as_deref(), halve);
+            set_host_state(&host, state.as_deref(), halve);
         })?);
     }
     let forms = document.query_selector_all("form.answer-check[data-exercise]")?;
@@ -64,6 +65,47 @@ pub fn wire_lesson_page() -> Result<(), JsValue> {
     }
     PAGE_LISTENERS.with(|page| *page.borrow_mut() = listeners);
     Ok(())
+}
+
+/// Sets the experiment on `host` through its `state` property, which works
+/// whichever instance of the module runs it, then brings it into view.
+fn set_host_state(host: &Element, query: Option<&str>, halve_dt: bool) {
+    let current =
+        js_sys::Reflect::get(host, &JsValue::from_str("state")).unwrap_or(JsValue::UNDEFINED);
+    let mut controls = match query {
+        Some(query) => {
+            let (controls, notices) = Controls::from_query(query);
+            for notice in notices {
+                web_sys::console::warn_1(&JsValue::from_str(&notice.message));
+            }
+            controls
+        }
+        None => controls_from_state(&current),
+    };
+    if halve_dt {
+        let halved = controls.get(ControlId::Duration) / 2.0;
+        controls = controls.with(ControlId::Duration, halved).0;
+    }
+    let _ = js_sys::Reflect::set(
+        host,
+        &JsValue::from_str("state"),
+        &crate::state_object(&controls),
+    );
+    host.scroll_into_view();
+}
+
+/// Controls from a widget's `state` object; keys it lacks keep their defaults.
+fn controls_from_state(state: &JsValue) -> Controls {
+    let mut controls = Controls::default();
+    for spec in &CONTROLS {
+        if let Some(value) = js_sys::Reflect::get(state, &JsValue::from_str(spec.key))
+            .ok()
+            .and_then(|value| value.as_f64())
+        {
+            controls = controls.with(spec.id, value).0;
+        }
+    }
+    controls
 }
 
 fn document_element(id: &str) -> Option<Element> {

@@ -12,7 +12,7 @@ mod embed;
 mod lesson;
 
 use std::cell::RefCell;
-use std::rc::{Rc, Weak};
+use std::rc::Rc;
 
 use experiment::{CONTROLS, ControlId, Controls, Notice, Preset, Scene, view};
 use wasm_bindgen::JsCast;
@@ -32,6 +32,19 @@ const ANNOUNCE_DELAY_MS: i32 = 700;
 #[wasm_bindgen]
 pub struct Widget {
     inner: Rc<RefCell<Inner>>,
+    container: Element,
+}
+
+impl Drop for Widget {
+    fn drop(&mut self) {
+        let container = &self.container;
+        let _ = CONTAINERS.try_with(|containers| {
+            containers
+                .borrow_mut()
+                .retain(|kept| !kept.is_same_node(Some(container)));
+        });
+        container.remove();
+    }
 }
 
 impl std::fmt::Debug for Widget {
@@ -78,8 +91,46 @@ struct MarkCache {
 }
 
 thread_local! {
-    /// Every mounted widget, so lesson buttons can find the one they target.
-    static MOUNTED: RefCell<Vec<(HtmlElement, Weak<RefCell<Inner>>)>> = const { RefCell::new(Vec::new()) };
+    /// The containers of the widgets this instance runs, so a panic can be
+    /// shown in them. The panic hook cannot borrow a widget's state (the panic
+    /// may have happened while it was borrowed), so these live apart.
+    static CONTAINERS: RefCell<Vec<Element>> = const { RefCell::new(Vec::new()) };
+}
+
+/// Shows a visible error in every widget of this instance and logs the panic.
+///
+/// Release builds abort on panic, so the instance cannot continue; since each
+/// element runs its own instance, the other widgets on the page keep working.
+fn install_panic_hook() {
+    static INSTALLED: std::sync::Once = std::sync::Once::new();
+    INSTALLED.call_once(|| {
+        std::panic::set_hook(Box::new(|info| {
+            let message = info.to_string();
+            web_sys::console::error_1(&JsValue::from_str(&format!("jacobian-arm: {message}")));
+            let _ = CONTAINERS.try_with(|containers| {
+                let Ok(containers) = containers.try_borrow() else {
+                    return;
+                };
+                for container in containers.iter() {
+                    show_fault(container, &message);
+                }
+            });
+        }));
+    });
+}
+
+fn show_fault(container: &Element, message: &str) {
+    let Ok(document) = document() else { return };
+    let Ok(fault) = html(&document, "p", "fault") else {
+        return;
+    };
+    let _ = fault.set_attribute("role", "alert");
+    fault.set_text_content(Some(&format!(
+        "The experiment stopped after an internal error and no longer responds; reload the \
+         page to start it again. Details: {message}"
+    )));
+    let _ = container.insert_before(&fault, container.first_child().as_ref());
+    let _ = container.set_attribute("data-stopped", "");
 }
 
 #[wasm_bindgen]
@@ -90,6 +141,7 @@ impl Widget {
     /// and `plots`.
     #[wasm_bindgen(constructor)]
     pub fn new(host: HtmlElement, root: ShadowRoot) -> Result<Widget, JsValue> {
+        install_panic_hook();
         let document = document()?;
         let mut query = attribute_query(&host);
         if let Some(url_query) = embed::url_query(&host) {
@@ -127,12 +179,8 @@ impl Widget {
             state.apply(&scene);
             state.show_notices(&notices);
         }
-        MOUNTED.with(|mounted| {
-            let mut mounted = mounted.borrow_mut();
-            mounted.retain(|(_, weak)| weak.strong_count() > 0);
-            mounted.push((host, Rc::downgrade(&inner)));
-        });
-        Ok(Widget { inner })
+        CONTAINERS.with(|containers| containers.borrow_mut().push(container.clone()));
+        Ok(Widget { inner, container })
     }
 
     /// The state as a URL query: `q1=0&q2=90&rate1=0.50&rate2=-0.50&dt=0.20`.
@@ -185,6 +233,21 @@ impl Widget {
         }
         set_controls(&self.inner, controls, false);
         self.inner.borrow_mut().show_notices(&notices);
+    }
+
+    /// The size of this instance's linear memory in bytes, for tests that
+    /// check long sessions do not leak.
+    #[wasm_bindgen(js_name = memoryBytes)]
+    pub fn memory_bytes(&self) -> f64 {
+        let memory: js_sys::WebAssembly::Memory = wasm_bindgen::memory().unchecked_into();
+        let buffer: js_sys::ArrayBuffer = memory.buffer().unchecked_into();
+        f64::from(buffer.byte_length())
+    }
+
+    /// Panics on purpose, so tests can check that a fault is shown, not hidden.
+    #[wasm_bindgen(js_name = simulatePanic)]
+    pub fn simulate_panic(&self) {
+        panic!("simulated fault requested by simulatePanic()");
     }
 
     /// Re-reads the host's state attributes after one of them changed.
@@ -561,33 +624,4 @@ fn apply_mark(element: &Element, mark: &experiment::plot::Mark, cached: &mut Mar
         };
         cached.visible = Some(mark.visible);
     }
-}
-
-/// Sets the widget mounted on `host`, if any, to `query` and scrolls it into view.
-pub(crate) fn set_mounted_state(host: &Element, query: Option<&str>, halve_dt: bool) -> bool {
-    let inner = MOUNTED.with(|mounted| {
-        mounted
-            .borrow()
-            .iter()
-            .find(|(element, _)| element.is_same_node(Some(host)))
-            .and_then(|(_, weak)| weak.upgrade())
-    });
-    let Some(inner) = inner else { return false };
-    let controls = match query {
-        Some(query) => {
-            let (controls, notices) = Controls::from_query(query);
-            inner.borrow_mut().show_notices(&notices);
-            controls
-        }
-        None => inner.borrow().controls,
-    };
-    let controls = if halve_dt {
-        let duration = controls.get(ControlId::Duration);
-        controls.with(ControlId::Duration, duration / 2.0).0
-    } else {
-        controls
-    };
-    set_controls(&inner, controls, true);
-    host.scroll_into_view();
-    true
 }

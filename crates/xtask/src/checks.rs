@@ -193,6 +193,7 @@ fn e2e() -> Result<()> {
     setup::ensure_chromium()?;
     setup::ensure_node_modules()?;
     let dist = dist::build(BuildOptions { release: true })?;
+    let site = test_site(&dist, &root.join("tests/e2e/fixtures"))?;
 
     let listener = TcpListener::bind("127.0.0.1:0").or_fail(
         || "binding a loopback port for the test server".into(),
@@ -202,7 +203,7 @@ fn e2e() -> Result<()> {
         .local_addr()
         .or_fail(|| "reading the test server's address".into(), "rerun")?;
     // The server lives until the xtask exits; this is the last step, so nothing outlives it.
-    std::thread::spawn(move || server::serve_dir(&dist, listener));
+    std::thread::spawn(move || server::serve_dir(&site, listener));
     let base_url = format!("http://{address}");
     util::header(&format!("running Playwright against {base_url}"));
 
@@ -222,4 +223,30 @@ fn e2e() -> Result<()> {
          failures are in test-results/. To poke at the page yourself, run `cargo xtask serve` \
          and open http://127.0.0.1:8000",
     )
+}
+
+/// The built site plus the test fixtures at `/fixtures/`, in a directory of its
+/// own so that `dist/` stays exactly what ships.
+fn test_site(dist: &Path, fixtures: &Path) -> Result<std::path::PathBuf> {
+    let site = target_dir().join("e2e-site");
+    let fix = "check the permissions of target/";
+    if site.exists() {
+        std::fs::remove_dir_all(&site).or_fail(|| format!("clearing {}", site.display()), fix)?;
+    }
+    let mut copies = vec![(dist.to_path_buf(), site.clone())];
+    if fixtures.is_dir() {
+        copies.push((fixtures.to_path_buf(), site.join("fixtures")));
+    }
+    for (from, to) in copies {
+        for file in dist::walk(&from)? {
+            let destination = to.join(file.strip_prefix(&from).unwrap_or(&file));
+            if let Some(parent) = destination.parent() {
+                std::fs::create_dir_all(parent)
+                    .or_fail(|| format!("creating {}", parent.display()), fix)?;
+            }
+            std::fs::copy(&file, &destination)
+                .or_fail(|| format!("copying {} for the tests", file.display()), fix)?;
+        }
+    }
+    Ok(site)
 }

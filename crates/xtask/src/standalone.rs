@@ -108,8 +108,13 @@ fn swap_loader(element: &str, wasm_base64: &str, css: &str) -> Result<String> {
         ));
     };
     let css_literal = js_string(css);
+    // One shared instance here: the glue is inlined once, so it cannot be
+    // loaded again for a second instance.
     let inlined = format!(
-        "const wasmSource = Uint8Array.from(atob('{wasm_base64}'), (c) => c.charCodeAt(0));\n\
+        "const standaloneGlue = {{ default: init, Widget, wireLessonPage }};\n\
+         const compileModule = () =>\n  \
+         WebAssembly.compile(Uint8Array.from(atob('{wasm_base64}'), (c) => c.charCodeAt(0)));\n\
+         const loadGlue = async () => standaloneGlue;\n\
          const widgetSheet = new CSSStyleSheet();\n\
          widgetSheet.replaceSync({css_literal});\n\
          function styleShadowRoot(root) {{\n  root.adoptedStyleSheets = [widgetSheet];\n  return [];\n}}\n"

@@ -9,7 +9,7 @@ pub fn render_svg(spec: &PlotSpec, scene: &PlotScene) -> String {
     let mut out = String::new();
     let size = px(SIZE);
     out.push_str(&format!(
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"plot plot-{key}\" viewBox=\"0 0 {size} {size}\" role=\"img\" aria-label=\"{title}\">\n",
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"plot-picture plot-picture-{key}\" viewBox=\"0 0 {size} {size}\" role=\"img\" aria-label=\"{title}\">\n",
         key = spec.key,
         title = escape(spec.title),
     ));
@@ -57,7 +57,7 @@ fn write_mark(out: &mut String, mark: &Mark) {
     out.push('<');
     out.push_str(mark.tag.name());
     out.push_str(&format!(
-        " data-key=\"{}\" class=\"{}\"",
+        " data-mark=\"{}\" class=\"{}\"",
         mark.key, mark.class
     ));
     for (name, value) in &mark.attrs {
