@@ -331,32 +331,104 @@ impl ParseProblem {
 /// a leading `+`, the Unicode minus `−`, and a decimal comma are accepted;
 /// words such as `inf` or `NaN`, and anything else, are not.
 pub fn parse_number(text: &str) -> Result<f64, ParseProblem> {
+    // Written out rather than `str::parse::<f64>`, whose general algorithm
+    // would be most of the module's number code; for the up to 18 significant
+    // digits a person types, one correctly rounded multiplication or division
+    // by an exact power of ten gives the same value.
     let trimmed = text.trim();
     if trimmed.is_empty() {
         return Err(ParseProblem::Empty);
     }
-    let mut normalised = String::with_capacity(trimmed.len());
-    for (index, character) in trimmed.chars().enumerate() {
-        match character {
-            '−' | '-' if index == 0 => normalised.push('-'),
-            '+' if index == 0 => {}
-            ',' if !trimmed.contains('.') => normalised.push('.'),
-            '0'..='9' | '.' | 'e' | 'E' => normalised.push(character),
-            '-' | '+' if matches!(normalised.chars().last(), Some('e' | 'E')) => {
-                normalised.push(character)
-            }
-            _ => return Err(ParseProblem::NotANumber),
+    let decimal_comma = !trimmed.contains('.');
+    let mut chars = trimmed.chars().peekable();
+    let negative = match chars.peek() {
+        Some('-' | '−') => {
+            chars.next();
+            true
         }
+        Some('+') => {
+            chars.next();
+            false
+        }
+        _ => false,
+    };
+    let mut mantissa: u64 = 0;
+    let mut exponent: i32 = 0;
+    let mut seen_digit = false;
+    let mut seen_point = false;
+    while let Some(&character) = chars.peek() {
+        match character {
+            '0'..='9' => {
+                seen_digit = true;
+                let digit = u64::from(character) - u64::from('0');
+                if mantissa < 100_000_000_000_000_000 {
+                    mantissa = mantissa * 10 + digit;
+                    exponent -= i32::from(seen_point);
+                } else {
+                    // Digits beyond the 18th only scale the number.
+                    exponent += i32::from(!seen_point);
+                }
+            }
+            '.' if !seen_point => seen_point = true,
+            ',' if decimal_comma && !seen_point => seen_point = true,
+            _ => break,
+        }
+        chars.next();
     }
-    if !normalised
-        .chars()
-        .any(|character| character.is_ascii_digit())
-    {
+    if !seen_digit {
         return Err(ParseProblem::NotANumber);
     }
-    match normalised.parse::<f64>() {
-        Ok(value) if value.is_finite() => Ok(value),
-        _ => Err(ParseProblem::NotANumber),
+    if matches!(chars.peek(), Some('e' | 'E')) {
+        chars.next();
+        let sign = match chars.peek() {
+            Some('-' | '−') => {
+                chars.next();
+                -1
+            }
+            Some('+') => {
+                chars.next();
+                1
+            }
+            _ => 1,
+        };
+        let mut written: i32 = 0;
+        let mut any = false;
+        while let Some(digit) = chars.peek().and_then(|character| character.to_digit(10)) {
+            any = true;
+            written = (written * 10 + digit as i32).min(100_000);
+            chars.next();
+        }
+        if !any {
+            return Err(ParseProblem::NotANumber);
+        }
+        exponent = exponent.saturating_add(sign * written);
+    }
+    if chars.next().is_some() {
+        return Err(ParseProblem::NotANumber);
+    }
+    let magnitude = scale_by_power_of_ten(mantissa as f64, exponent);
+    if !magnitude.is_finite() {
+        return Err(ParseProblem::NotANumber);
+    }
+    Ok(if negative { -magnitude } else { magnitude })
+}
+
+/// `value × 10^exponent`; exact powers of ten up to 10²² keep one rounding.
+fn scale_by_power_of_ten(mut value: f64, mut exponent: i32) -> f64 {
+    const EXACT: i32 = 22;
+    let power = |count: i32| (0..count).fold(1.0_f64, |power, _| power * 10.0);
+    while exponent > EXACT && value.is_finite() && value != 0.0 {
+        value *= power(EXACT);
+        exponent -= EXACT;
+    }
+    while exponent < -EXACT && value != 0.0 {
+        value /= power(EXACT);
+        exponent += EXACT;
+    }
+    if exponent >= 0 {
+        value * power(exponent)
+    } else {
+        value / power(-exponent)
     }
 }
 
@@ -411,5 +483,37 @@ fn shorten(text: &str) -> String {
             .take(LIMIT)
             .chain(std::iter::once('…'))
             .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn parses_like_the_standard_library_for_typed_numbers() {
+        for text in [
+            "0", "-0", "0.1", "0.25", "-0.75", "1.025", "0.925", "1e-1", "2.5E+2", "123456.789",
+            ".5", "5.", "180", "-180", "0.004999", "1.0000000000000002", "123456789012345678901",
+        ] {
+            assert_eq!(parse_number(text), Ok(text.parse::<f64>().unwrap()), "{text}");
+        }
+    }
+
+    #[test]
+    fn accepts_what_people_type() {
+        assert_eq!(parse_number(" +45 "), Ok(45.0));
+        assert_eq!(parse_number("−1,5"), Ok(-1.5));
+        assert_eq!(parse_number("1e−3"), Ok(0.001));
+    }
+
+    #[test]
+    fn refuses_words_and_debris() {
+        for text in ["inf", "NaN", "infinity", "1.2.3", "1,000.5", "e5", "1e", "--1", "0x10", "1 2", "½"] {
+            assert_eq!(parse_number(text), Err(ParseProblem::NotANumber), "{text}");
+        }
+        assert_eq!(parse_number("1e999"), Err(ParseProblem::NotANumber));
+        assert_eq!(parse_number("1e-999"), Ok(0.0));
+        assert_eq!(parse_number("   "), Err(ParseProblem::Empty));
     }
 }

@@ -1,14 +1,19 @@
-//! Builds the widget's elements once, from the view model's fixed parts:
-//! the control specs, the presets, the plot specs and the readout keys.
+//! Builds the widget's elements once, from the view model's fixed parts (the
+//! control specs, the presets, the plot specs and the readout keys), then
+//! collects handles to the elements that change.
+//!
+//! The structure is written as one markup string and parsed by the browser in
+//! a single call: far less code in the module than one DOM call per element.
+//! Only compile-time text goes into it (specs, labels, keys, all escaped);
+//! values from attributes, URLs or typing are only ever set as text later.
 
-use experiment::plot::{PLOTS, Swatch};
-use experiment::{CONTROLS, Preset, READOUT_KEYS, Readout, Scene};
-use wasm_bindgen::prelude::*;
-use web_sys::{Document, Element, HtmlInputElement};
-
+use experiment::plot::svg::{escape, swatch_markup};
+use experiment::plot::{PLOTS, PlotScene};
+use experiment::{CONTROLS, Preset, READOUT_KEYS, Readout};
+use kinematics::format::fixed;
 use wasm_bindgen::JsCast;
-
-use crate::dom::{append_text, html, set_attrs, svg};
+use wasm_bindgen::prelude::*;
+use web_sys::{Element, HtmlInputElement};
 
 /// Handles to every element that changes after the first render.
 pub(crate) struct Elements {
@@ -50,285 +55,166 @@ impl Default for Parts {
     }
 }
 
-/// Builds the widget inside `container` for the first `scene`.
+/// Builds the widget inside `container`, shaped like the first scene's plots
+/// and readouts, and returns handles to what changes.
 pub(crate) fn build(
-    document: &Document,
     container: &Element,
-    scene: &Scene,
+    plots: &[PlotScene],
+    readouts: &[Readout],
     parts: &Parts,
 ) -> Result<Elements, JsValue> {
-    let notice = html(document, "p", "notice")?;
-    notice.set_attribute("role", "status")?;
-    notice.set_attribute("hidden", "")?;
-    container.append_child(&notice)?;
-
-    let layout = html(document, "div", "layout")?;
-    container.append_child(&layout)?;
-
-    let panel = html(document, "div", "panel")?;
-    layout.append_child(&panel)?;
-    let (sliders, numbers) = build_controls(document, &panel, parts.controls)?;
-    let (preset_buttons, reset_button) = build_presets(document, &panel, parts.presets)?;
-    if !parts.controls && !parts.presets {
-        panel.set_attribute("hidden", "")?;
+    container.set_inner_html(&markup(plots, readouts, parts));
+    let all = |selector: &str| -> Result<Vec<Element>, JsValue> {
+        let list = container.query_selector_all(selector)?;
+        Ok((0..list.length())
+            .filter_map(|index| list.item(index)?.dyn_into::<Element>().ok())
+            .collect())
+    };
+    let one = |selector: &str| -> Result<Element, JsValue> {
+        container
+            .query_selector(selector)?
+            .ok_or_else(|| JsValue::from_str("the widget's markup is missing an element"))
+    };
+    let inputs = |selector: &str| -> Result<Vec<HtmlInputElement>, JsValue> {
+        Ok(all(selector)?
+            .into_iter()
+            .map(JsCast::unchecked_into)
+            .collect())
+    };
+    let mut preset_buttons = Vec::new();
+    for preset in Preset::ALL {
+        preset_buttons.push((
+            preset,
+            one(&format!("button[data-preset=\"{}\"]", preset.key()))?,
+        ));
     }
-
-    let figures = html(document, "div", "plots")?;
-    layout.append_child(&figures)?;
-    let mut plots = Vec::new();
-    for (spec, plot_scene) in PLOTS.iter().zip(&scene.plots) {
-        let figure = html(document, "figure", "plot-figure")?;
-        figure.set_attribute("data-plot", spec.key)?;
-        if !parts.plots.contains(&spec.key) {
-            figure.set_attribute("hidden", "")?;
-        }
-        let caption_id = format!("caption-{}", spec.key);
-        let description_id = format!("description-{}", spec.key);
-        let caption = append_text(document, &figure, "figcaption", "plot-title", spec.title)?;
-        caption.set_attribute("id", &caption_id)?;
-        let canvas = svg(document, "svg", &format!("plot plot-{}", spec.key))?;
-        set_attrs(
-            &canvas,
-            &[
-                ("viewBox", "0 0 320 320"),
-                ("role", "img"),
-                ("aria-labelledby", &caption_id),
-                ("aria-describedby", &description_id),
-            ],
-        )?;
-        let mut marks = Vec::with_capacity(plot_scene.marks.len());
-        for mark in &plot_scene.marks {
-            let element = svg(document, mark.tag.name(), mark.class)?;
-            element.set_attribute("data-key", mark.key)?;
-            canvas.append_child(&element)?;
-            marks.push(element);
-        }
-        figure.append_child(&canvas)?;
-        let legend = build_legend(document, spec.legend)?;
-        figure.append_child(&legend)?;
-        let description = append_text(document, &figure, "p", "visually-hidden", "")?;
-        description.set_attribute("id", &description_id)?;
-        figures.append_child(&figure)?;
-        plots.push(PlotElements { description, marks });
+    let mut plot_elements = Vec::new();
+    for spec in &PLOTS {
+        plot_elements.push(PlotElements {
+            description: one(&format!("#description-{}", spec.key))?,
+            marks: all(&format!("svg.plot-{} [data-key]", spec.key))?,
+        });
     }
-
-    let readout_panel = html(document, "div", "readouts")?;
-    if !parts.readouts {
-        readout_panel.set_attribute("hidden", "")?;
-    }
-    container.append_child(&readout_panel)?;
-    let jacobian = build_jacobian_table(document, &readout_panel)?;
-    let readouts = build_readout_list(document, &readout_panel, &scene.readouts)?;
-    let status = append_text(document, container, "p", "status", "")?;
-    if !parts.readouts {
-        status.set_attribute("hidden", "")?;
-    }
-    let live = append_text(document, container, "div", "visually-hidden", "")?;
-    live.set_attribute("aria-live", "polite")?;
-    live.set_attribute("data-role", "announcement")?;
-
     Ok(Elements {
-        notice,
-        sliders,
-        numbers,
+        notice: one(".notice")?,
+        sliders: inputs("input.slider")?,
+        numbers: inputs("input.number")?,
         preset_buttons,
-        reset_button,
-        jacobian,
-        readouts,
-        status,
-        live,
-        plots,
+        reset_button: one("button[data-preset=\"reset\"]")?,
+        jacobian: all("td[data-cell]")?,
+        readouts: all("span[data-readout]")?,
+        status: one(".status")?,
+        live: one("[data-role=\"announcement\"]")?,
+        plots: plot_elements,
     })
 }
 
-fn build_controls(
-    document: &Document,
-    panel: &Element,
-    visible: bool,
-) -> Result<(Vec<HtmlInputElement>, Vec<HtmlInputElement>), JsValue> {
-    let fieldset = html(document, "fieldset", "controls")?;
-    if !visible {
-        fieldset.set_attribute("hidden", "")?;
-    }
-    append_text(
-        document,
-        &fieldset,
-        "legend",
-        "",
-        "Joint angles, rates and step",
-    )?;
-    let mut sliders = Vec::new();
-    let mut numbers = Vec::new();
+/// The widget's static structure as markup.
+fn markup(plots: &[PlotScene], readouts: &[Readout], parts: &Parts) -> String {
+    let hidden = |shown: bool| if shown { "" } else { " hidden" };
+    let mut out = String::with_capacity(16 * 1024);
+    out.push_str("<p class=\"notice\" role=\"status\" hidden></p><div class=\"layout\">");
+    out.push_str(&format!(
+        "<div class=\"panel\"{}>",
+        hidden(parts.controls || parts.presets)
+    ));
+    out.push_str(&format!(
+        "<fieldset class=\"controls\"{}><legend>Joint angles, rates and step</legend>",
+        hidden(parts.controls)
+    ));
     for spec in &CONTROLS {
-        let row = html(document, "div", "control")?;
-        let slider_id = format!("slider-{}", spec.key);
-        let label = append_text(
-            document,
-            &row,
-            "label",
-            "",
-            &format!("{} ({})", spec.label, spec.unit),
-        )?;
-        label.set_attribute("for", &slider_id)?;
-        let inputs = html(document, "div", "control-inputs")?;
-        let slider: HtmlInputElement = html(document, "input", "slider")?.unchecked_into();
-        let min = kinematics::format::fixed(spec.min, spec.decimals);
-        let max = kinematics::format::fixed(spec.max, spec.decimals);
-        let step = kinematics::format::fixed(spec.step, spec.decimals);
-        set_attrs(
-            &slider,
-            &[
-                ("type", "range"),
-                ("id", &slider_id),
-                ("min", &min),
-                ("max", &max),
-                ("step", &step),
-                ("data-control", spec.key),
-            ],
-        )?;
-        let number: HtmlInputElement = html(document, "input", "number")?.unchecked_into();
-        set_attrs(
-            &number,
-            &[
-                ("type", "text"),
-                ("inputmode", "decimal"),
-                ("autocomplete", "off"),
-                ("spellcheck", "false"),
-                ("size", "6"),
-                ("data-control", spec.key),
-                (
-                    "aria-label",
-                    &format!("{}, exact value in {}", spec.label, spec.unit_spoken),
-                ),
-            ],
-        )?;
-        inputs.append_child(&slider)?;
-        inputs.append_child(&number)?;
-        let unit = append_text(document, &inputs, "span", "unit", spec.unit)?;
-        unit.set_attribute("aria-hidden", "true")?;
-        row.append_child(&inputs)?;
-        fieldset.append_child(&row)?;
-        sliders.push(slider);
-        numbers.push(number);
+        let key = spec.key;
+        out.push_str(&format!(
+            "<div class=\"control\"><label for=\"slider-{key}\">{label} ({unit})</label>\
+             <div class=\"control-inputs\"><input class=\"slider\" type=\"range\" \
+             id=\"slider-{key}\" min=\"{min}\" max=\"{max}\" step=\"{step}\" data-control=\"{key}\">\
+             <input class=\"number\" type=\"text\" inputmode=\"decimal\" autocomplete=\"off\" \
+             spellcheck=\"false\" size=\"6\" data-control=\"{key}\" aria-label=\"{label}, exact \
+             value in {spoken}\"><span class=\"unit\" aria-hidden=\"true\">{unit}</span></div></div>",
+            label = escape(spec.label),
+            unit = escape(spec.unit),
+            spoken = escape(spec.unit_spoken),
+            min = fixed(spec.min, spec.decimals),
+            max = fixed(spec.max, spec.decimals),
+            step = fixed(spec.step, spec.decimals),
+        ));
     }
-    panel.append_child(&fieldset)?;
-    Ok((sliders, numbers))
-}
-
-fn build_presets(
-    document: &Document,
-    panel: &Element,
-    visible: bool,
-) -> Result<(Vec<(Preset, Element)>, Element), JsValue> {
-    let group = html(document, "div", "presets")?;
-    set_attrs(&group, &[("role", "group"), ("aria-label", "Presets")])?;
-    if !visible {
-        group.set_attribute("hidden", "")?;
-    }
-    let mut buttons = Vec::new();
+    out.push_str("</fieldset>");
+    out.push_str(&format!(
+        "<div class=\"presets\" role=\"group\" aria-label=\"Presets\"{}>",
+        hidden(parts.presets)
+    ));
     for preset in Preset::ALL {
-        let button = append_text(document, &group, "button", "preset", preset.label())?;
-        set_attrs(
-            &button,
-            &[
-                ("type", "button"),
-                ("data-preset", preset.key()),
-                ("aria-pressed", "false"),
-            ],
-        )?;
-        buttons.push((preset, button));
+        out.push_str(&format!(
+            "<button type=\"button\" class=\"preset\" data-preset=\"{}\" aria-pressed=\"false\">{}</button>",
+            preset.key(),
+            escape(preset.label())
+        ));
     }
-    let reset = append_text(document, &group, "button", "preset reset", "Reset")?;
-    set_attrs(&reset, &[("type", "button"), ("data-preset", "reset")])?;
-    panel.append_child(&group)?;
-    Ok((buttons, reset))
-}
+    out.push_str(
+        "<button type=\"button\" class=\"preset reset\" data-preset=\"reset\">Reset</button></div></div>",
+    );
 
-fn build_legend(
-    document: &Document,
-    entries: &[experiment::plot::LegendEntry],
-) -> Result<Element, JsValue> {
-    let list = html(document, "ul", "legend")?;
-    for entry in entries {
-        let item = html(document, "li", "")?;
-        let swatch = svg(document, "svg", "swatch")?;
-        set_attrs(
-            &swatch,
-            &[("viewBox", "0 0 24 12"), ("aria-hidden", "true")],
-        )?;
-        let (tag, attrs): (&str, &[(&str, &str)]) = match entry.swatch {
-            Swatch::Dot => ("circle", &[("cx", "12"), ("cy", "6"), ("r", "4.5")]),
-            Swatch::OpenSquare => (
-                "rect",
-                &[("x", "7"), ("y", "1"), ("width", "10"), ("height", "10")],
-            ),
-            Swatch::FilledSquare => (
-                "rect",
-                &[("x", "8"), ("y", "2"), ("width", "8"), ("height", "8")],
-            ),
-            Swatch::Line => (
-                "line",
-                &[("x1", "1"), ("y1", "6"), ("x2", "23"), ("y2", "6")],
-            ),
-        };
-        let shape = svg(document, tag, entry.class)?;
-        set_attrs(&shape, attrs)?;
-        swatch.append_child(&shape)?;
-        item.append_child(&swatch)?;
-        append_text(document, &item, "span", "", entry.label)?;
-        list.append_child(&item)?;
-    }
-    Ok(list)
-}
-
-fn build_jacobian_table(document: &Document, parent: &Element) -> Result<Vec<Element>, JsValue> {
-    let table = html(document, "table", "jacobian")?;
-    append_text(document, &table, "caption", "", "Jacobian J (m/rad)")?;
-    let head = html(document, "thead", "")?;
-    let head_row = html(document, "tr", "")?;
-    append_text(document, &head_row, "td", "", "")?;
-    for column in ["∂/∂q₁", "∂/∂q₂"] {
-        append_text(document, &head_row, "th", "", column)?.set_attribute("scope", "col")?;
-    }
-    head.append_child(&head_row)?;
-    table.append_child(&head)?;
-    let body = html(document, "tbody", "")?;
-    let mut cells = Vec::new();
-    for (row_index, row_label) in ["x", "y"].into_iter().enumerate() {
-        let row = html(document, "tr", "")?;
-        append_text(document, &row, "th", "", row_label)?.set_attribute("scope", "row")?;
-        for column_index in 0..2 {
-            let cell = append_text(document, &row, "td", "", "")?;
-            cell.set_attribute("data-cell", &format!("{row_index}{column_index}"))?;
-            cells.push(cell);
+    out.push_str("<div class=\"plots\">");
+    for (spec, plot) in PLOTS.iter().zip(plots) {
+        let key = spec.key;
+        out.push_str(&format!(
+            "<figure class=\"plot-figure\" data-plot=\"{key}\"{}>\
+             <figcaption class=\"plot-title\" id=\"caption-{key}\">{}</figcaption>\
+             <svg class=\"plot plot-{key}\" viewBox=\"0 0 320 320\" role=\"img\" \
+             aria-labelledby=\"caption-{key}\" aria-describedby=\"description-{key}\">",
+            hidden(parts.plots.contains(&key)),
+            escape(spec.title)
+        ));
+        for mark in &plot.marks {
+            let tag = mark.tag.name();
+            out.push_str(&format!(
+                "<{tag} class=\"{}\" data-key=\"{}\"></{tag}>",
+                mark.class, mark.key
+            ));
         }
-        body.append_child(&row)?;
+        out.push_str("</svg><ul class=\"legend\">");
+        for entry in spec.legend {
+            out.push_str(&format!(
+                "<li><svg class=\"swatch\" viewBox=\"0 0 24 12\" aria-hidden=\"true\">{}</svg><span>{}</span></li>",
+                swatch_markup(entry.swatch, entry.class),
+                escape(entry.label)
+            ));
+        }
+        out.push_str(&format!(
+            "</ul><p class=\"visually-hidden\" id=\"description-{key}\"></p></figure>"
+        ));
     }
-    table.append_child(&body)?;
-    parent.append_child(&table)?;
-    Ok(cells)
-}
+    out.push_str("</div></div>");
 
-fn build_readout_list(
-    document: &Document,
-    parent: &Element,
-    readouts: &[Readout],
-) -> Result<Vec<Element>, JsValue> {
-    let list = html(document, "dl", "values")?;
-    let mut values = Vec::new();
+    out.push_str(&format!(
+        "<div class=\"readouts\"{}><table class=\"jacobian\"><caption>Jacobian J (m/rad)</caption>\
+         <thead><tr><td></td><th scope=\"col\">∂/∂q₁</th><th scope=\"col\">∂/∂q₂</th></tr></thead><tbody>",
+        hidden(parts.readouts)
+    ));
+    for (row, label) in ["x", "y"].iter().enumerate() {
+        out.push_str(&format!(
+            "<tr><th scope=\"row\">{label}</th><td data-cell=\"{row}0\"></td><td data-cell=\"{row}1\"></td></tr>"
+        ));
+    }
+    out.push_str("</tbody></table><dl class=\"values\">");
     for (key, readout) in READOUT_KEYS.iter().zip(readouts) {
-        let item = html(document, "div", "value-item")?;
-        append_text(document, &item, "dt", "", readout.label)?;
-        let definition = html(document, "dd", "")?;
-        let value = append_text(document, &definition, "span", "value", "")?;
-        value.set_attribute("data-readout", key)?;
+        out.push_str(&format!(
+            "<div class=\"value-item\"><dt>{}</dt><dd><span class=\"value\" data-readout=\"{key}\"></span>",
+            escape(readout.label)
+        ));
         if !readout.unit.is_empty() {
-            append_text(document, &definition, "span", "unit", readout.unit)?;
+            out.push_str(&format!(
+                "<span class=\"unit\">{}</span>",
+                escape(readout.unit)
+            ));
         }
-        item.append_child(&definition)?;
-        list.append_child(&item)?;
-        values.push(value);
+        out.push_str("</dd></div>");
     }
-    parent.append_child(&list)?;
-    Ok(values)
+    out.push_str(&format!(
+        "</dl></div><p class=\"status\"{}></p>\
+         <div class=\"visually-hidden\" aria-live=\"polite\" data-role=\"announcement\"></div>",
+        hidden(parts.readouts)
+    ));
+    out
 }

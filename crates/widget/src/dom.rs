@@ -1,12 +1,9 @@
-//! Small DOM helpers: element creation, attribute setting, and event
-//! listeners that remove themselves when dropped.
+//! Small DOM helpers: the document, element creation, and event listeners
+//! that remove themselves when dropped.
 
 use wasm_bindgen::JsCast;
 use wasm_bindgen::prelude::*;
 use web_sys::{Document, Element, EventTarget};
-
-/// The SVG namespace, for elements inside a plot.
-pub(crate) const SVG_NS: &str = "http://www.w3.org/2000/svg";
 
 /// The page's document.
 pub(crate) fn document() -> Result<Document, JsValue> {
@@ -21,37 +18,6 @@ pub(crate) fn html(document: &Document, tag: &str, class: &str) -> Result<Elemen
     if !class.is_empty() {
         element.set_attribute("class", class)?;
     }
-    Ok(element)
-}
-
-/// A new SVG element with a class (none if empty).
-pub(crate) fn svg(document: &Document, tag: &str, class: &str) -> Result<Element, JsValue> {
-    let element = document.create_element_ns(Some(SVG_NS), tag)?;
-    if !class.is_empty() {
-        element.set_attribute("class", class)?;
-    }
-    Ok(element)
-}
-
-/// Sets several attributes at once.
-pub(crate) fn set_attrs(element: &Element, attrs: &[(&str, &str)]) -> Result<(), JsValue> {
-    for (name, value) in attrs {
-        element.set_attribute(name, value)?;
-    }
-    Ok(())
-}
-
-/// A new element with text content, appended to `parent`.
-pub(crate) fn append_text(
-    document: &Document,
-    parent: &Element,
-    tag: &str,
-    class: &str,
-    text: &str,
-) -> Result<Element, JsValue> {
-    let element = html(document, tag, class)?;
-    element.set_text_content(Some(text));
-    parent.append_child(&element)?;
     Ok(element)
 }
 

@@ -154,7 +154,7 @@ impl Widget {
         let container = html(&document, "div", "widget")?;
         container.set_attribute("part", "widget")?;
         root.append_child(&container)?;
-        let elements = build(&document, &container, &scene, &parts)?;
+        let elements = build(&container, &scene.plots, &scene.readouts, &parts)?;
         let inner = Rc::new(RefCell::new(Inner {
             host: host.clone(),
             controls,
