@@ -24,9 +24,12 @@
 
 mod arm;
 pub mod compose;
+mod convergence;
+mod ellipse;
 mod error;
 pub mod format;
 mod gradient;
+mod motion;
 mod singularity;
 mod step;
 
@@ -34,8 +37,13 @@ pub use arm::{
     Angles, Arm, Contributions, JointRates, contributions, elbow_position, jacobian, tip_position,
     tip_speed, tip_velocity,
 };
+pub use convergence::{
+    ERROR_FLOOR_PER_REACH, ErrorSample, LocalSlope, error_floor, local_slope, step_errors,
+};
+pub use ellipse::{VelocityEllipse, ellipse_of_matrix, singular_values, velocity_ellipse};
 pub use error::{InputError, Quantity};
 pub use gradient::{LossGradient, loss_gradient};
+pub use motion::{MAX_PATH_POINTS, Pose, pose_at, tip_path};
 pub use singularity::{Singularity, determinant, rank, singularity};
 pub use step::{FiniteStep, finite_step};
 
