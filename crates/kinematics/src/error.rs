@@ -23,6 +23,12 @@ pub enum Quantity {
     ForeLength,
     /// A coordinate of a point such as a loss target.
     Coordinate,
+    /// A component of a requested tip velocity.
+    TipVelocity,
+    /// The damping λ of damped least squares.
+    Damping,
+    /// The step size η of gradient descent.
+    StepSize,
 }
 
 impl Quantity {
@@ -37,6 +43,9 @@ impl Quantity {
             Quantity::UpperLength => "link length L₁",
             Quantity::ForeLength => "link length L₂",
             Quantity::Coordinate => "coordinate",
+            Quantity::TipVelocity => "requested tip velocity",
+            Quantity::Damping => "damping λ",
+            Quantity::StepSize => "step size η",
         }
     }
 }

@@ -25,11 +25,14 @@
 mod arm;
 pub mod compose;
 mod convergence;
+mod descent;
 mod ellipse;
 mod error;
 pub mod format;
 mod gradient;
+mod inverse;
 mod motion;
+mod resolve;
 mod singularity;
 mod step;
 
@@ -40,10 +43,13 @@ pub use arm::{
 pub use convergence::{
     ERROR_FLOOR_PER_REACH, ErrorSample, LocalSlope, error_floor, local_slope, step_errors,
 };
+pub use descent::{DescentStep, descend};
 pub use ellipse::{VelocityEllipse, ellipse_of_matrix, singular_values, velocity_ellipse};
 pub use error::{InputError, Quantity};
 pub use gradient::{LossGradient, loss_gradient};
+pub use inverse::{ElbowBranch, IkSolution, Reach, solve_ik};
 pub use motion::{MAX_PATH_POINTS, Pose, pose_at, tip_path};
+pub use resolve::{RateSolution, damped_inverse, pseudoinverse, rates_for_velocity};
 pub use singularity::{Singularity, determinant, rank, singularity};
 pub use step::{FiniteStep, finite_step};
 

@@ -2,10 +2,11 @@
 //! right variant, and each message names the quantity and the value.
 
 use kinematics::{
-    Angles, Arm, DVec2, InputError, JointRates, Quantity, finite_step, loss_gradient,
+    Angles, Arm, DVec2, InputError, JointRates, Quantity, descend, finite_step, loss_gradient,
+    rates_for_velocity,
 };
 
-const ALL_QUANTITIES: [(Quantity, &str); 8] = [
+const ALL_QUANTITIES: [(Quantity, &str); 11] = [
     (Quantity::ShoulderAngle, "shoulder angle q₁"),
     (Quantity::ElbowAngle, "elbow angle q₂"),
     (Quantity::ShoulderRate, "shoulder rate q̇₁"),
@@ -14,6 +15,9 @@ const ALL_QUANTITIES: [(Quantity, &str); 8] = [
     (Quantity::UpperLength, "link length L₁"),
     (Quantity::ForeLength, "link length L₂"),
     (Quantity::Coordinate, "coordinate"),
+    (Quantity::TipVelocity, "requested tip velocity"),
+    (Quantity::Damping, "damping λ"),
+    (Quantity::StepSize, "step size η"),
 ];
 
 /// Every way to provoke an error, with the quantity it must name.
@@ -31,6 +35,11 @@ fn provoke(quantity: Quantity, value: f64) -> Result<(), InputError> {
         Quantity::Coordinate => {
             loss_gradient(&Arm::UNIT, q, rates, DVec2::new(value, 0.0)).map(drop)
         }
+        Quantity::TipVelocity => {
+            rates_for_velocity(&Arm::UNIT, q, DVec2::new(0.0, value), 0.1).map(drop)
+        }
+        Quantity::Damping => rates_for_velocity(&Arm::UNIT, q, DVec2::X, value).map(drop),
+        Quantity::StepSize => descend(&Arm::UNIT, q, DVec2::ONE, value).map(drop),
     }
 }
 
@@ -114,7 +123,8 @@ fn good_values_are_accepted_everywhere() {
             assert_eq!(provoke(quantity, good), Ok(()), "{quantity:?} {good}");
         }
     }
-    // Zero is a duration, an angle, a rate and a coordinate, but not a length.
+    // Zero is a duration, an angle, a rate, a coordinate, a velocity, a damping
+    // and a step size, but not a length.
     for quantity in [
         Quantity::ShoulderAngle,
         Quantity::ElbowAngle,
@@ -122,6 +132,9 @@ fn good_values_are_accepted_everywhere() {
         Quantity::ElbowRate,
         Quantity::Duration,
         Quantity::Coordinate,
+        Quantity::TipVelocity,
+        Quantity::Damping,
+        Quantity::StepSize,
     ] {
         assert_eq!(provoke(quantity, 0.0), Ok(()), "{quantity:?}");
         assert_eq!(provoke(quantity, -0.0), Ok(()), "{quantity:?}");
