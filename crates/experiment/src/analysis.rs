@@ -1,17 +1,32 @@
 //! Every number the experiment shows, computed once per update by the core.
 
 use kinematics::{
-    Angles, Arm, Contributions, DMat2, DVec2, FiniteStep, InputError, JointRates, Singularity,
-    contributions, elbow_position, finite_step, jacobian, singularity, tip_position,
+    Angles, Arm, Contributions, DMat2, DVec2, ErrorSample, FiniteStep, InputError, JointRates,
+    LocalSlope, Pose, Singularity, VelocityEllipse, contributions, elbow_position, error_floor,
+    finite_step, jacobian, local_slope, pose_at, singularity, tip_position, velocity_ellipse,
 };
 
 use crate::controls::{ControlId, Controls};
+use crate::options::ViewOptions;
+
+/// Durations on the convergence curve: 20 per decade from 10⁻³ s to 1 s.
+pub const CURVE_POINTS: usize = 61;
+/// Points on the exact tip path over the step, enough for a smooth arc.
+pub const PATH_POINTS: usize = 33;
+
+/// The first duration of each decade on the curve; the rest of a decade are
+/// multiples of 10^(1/20), so no general power function is needed.
+const DECADES: [f64; 3] = [1e-3, 1e-2, 1e-1];
+const PER_DECADE: usize = 20;
+const TWENTIETH_DECADE: f64 = 1.122_018_454_301_963_3;
 
 /// The kinematics of one experiment state.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Analysis {
     /// The control values this was computed from.
     pub controls: Controls,
+    /// The overlays and the motion control's position.
+    pub options: ViewOptions,
     /// The arm.
     pub arm: Arm,
     /// Joint angles, radians.
@@ -30,12 +45,48 @@ pub struct Analysis {
     pub velocity: DVec2,
     /// Rank, determinant and null space.
     pub singularity: Singularity,
+    /// The image of the unit circle of rates under J, and the singular values.
+    pub ellipse: VelocityEllipse,
     /// The finite step over Δt.
     pub step: FiniteStep,
+    /// The step error against Δt, and its local slope at the current Δt.
+    pub convergence: Convergence,
+    /// The arm part way through the step, and the exact path over all of it.
+    pub motion: Motion,
 }
 
-/// Computes everything for `controls` with the lesson's one-metre arm.
+/// The step error over a range of durations for the current posture and rates.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Convergence {
+    /// The error at each of [`CURVE_POINTS`] durations from 10⁻³ s to 1 s.
+    pub samples: [ErrorSample; CURVE_POINTS],
+    /// d ln e / d ln Δt at the current Δt, or why there is none.
+    pub slope: LocalSlope,
+    /// Errors below this (m) are rounding, not curvature.
+    pub floor: f64,
+}
+
+/// The motion during the step with the rates held.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Motion {
+    /// How far into the step the arm is drawn, s.
+    pub time: f64,
+    /// The arm at that time.
+    pub pose: Pose,
+    /// The linear prediction at that time, f(q) + J(q) q̇ t, m.
+    pub linear: DVec2,
+    /// The exact tip path from the start to the end of the step, m.
+    pub path: [DVec2; PATH_POINTS],
+}
+
+/// Computes everything for `controls` with the lesson's one-metre arm, every
+/// overlay on and the arm at the start of the step.
 pub fn analyse(controls: &Controls) -> Result<Analysis, InputError> {
+    analyse_with(controls, &ViewOptions::default())
+}
+
+/// Computes everything for `controls` and `options`.
+pub fn analyse_with(controls: &Controls, options: &ViewOptions) -> Result<Analysis, InputError> {
     let arm = Arm::UNIT;
     let angles = Angles::from_degrees(
         controls.get(ControlId::ShoulderAngle),
@@ -45,9 +96,11 @@ pub fn analyse(controls: &Controls) -> Result<Analysis, InputError> {
         controls.get(ControlId::ShoulderRate),
         controls.get(ControlId::ElbowRate),
     )?;
+    let duration = controls.get(ControlId::Duration);
     let contributions = contributions(&arm, angles, rates);
     Ok(Analysis {
         controls: *controls,
+        options: *options,
         arm,
         angles,
         rates,
@@ -57,6 +110,64 @@ pub fn analyse(controls: &Controls) -> Result<Analysis, InputError> {
         contributions,
         velocity: contributions.total(),
         singularity: singularity(&arm, angles),
-        step: finite_step(&arm, angles, rates, controls.get(ControlId::Duration))?,
+        ellipse: velocity_ellipse(&arm, angles),
+        step: finite_step(&arm, angles, rates, duration)?,
+        convergence: convergence(&arm, angles, rates, duration)?,
+        motion: motion(&arm, angles, rates, duration, options.motion_fraction())?,
+    })
+}
+
+/// The durations of the convergence curve, in order.
+pub fn curve_durations() -> [f64; CURVE_POINTS] {
+    std::array::from_fn(|index| match DECADES.get(index / PER_DECADE) {
+        Some(decade) => decade * TWENTIETH_DECADE.powi((index % PER_DECADE) as i32),
+        None => 1.0,
+    })
+}
+
+fn convergence(
+    arm: &Arm,
+    angles: Angles,
+    rates: JointRates,
+    duration: f64,
+) -> Result<Convergence, InputError> {
+    let durations = curve_durations();
+    let mut samples = [ErrorSample {
+        duration: 0.0,
+        error: 0.0,
+    }; CURVE_POINTS];
+    for (sample, duration) in samples.iter_mut().zip(durations) {
+        *sample = ErrorSample {
+            duration,
+            error: finite_step(arm, angles, rates, duration)?.error,
+        };
+    }
+    Ok(Convergence {
+        samples,
+        slope: local_slope(arm, angles, rates, duration)?,
+        floor: error_floor(arm),
+    })
+}
+
+fn motion(
+    arm: &Arm,
+    angles: Angles,
+    rates: JointRates,
+    duration: f64,
+    fraction: f64,
+) -> Result<Motion, InputError> {
+    let time = duration * fraction;
+    let mut path = [DVec2::ZERO; PATH_POINTS];
+    let last = (PATH_POINTS - 1) as f64;
+    for (index, point) in path.iter_mut().enumerate() {
+        // At the last index the factor is exactly 1, so the path ends on the
+        // exact step bit for bit.
+        *point = pose_at(arm, angles, rates, duration * (index as f64 / last))?.tip;
+    }
+    Ok(Motion {
+        time,
+        pose: pose_at(arm, angles, rates, time)?,
+        linear: finite_step(arm, angles, rates, time)?.linear,
+        path,
     })
 }

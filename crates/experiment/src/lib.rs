@@ -15,15 +15,20 @@
 mod analysis;
 mod controls;
 pub mod exercise;
+mod options;
 pub mod plot;
 mod preset;
 mod readouts;
 mod static_page;
 
-pub use analysis::{Analysis, analyse};
+pub use analysis::{
+    Analysis, CURVE_POINTS, Convergence, Motion, PATH_POINTS, analyse, analyse_with,
+    curve_durations,
+};
 pub use controls::{
     CONTROLS, ControlId, ControlSpec, Controls, Notice, ParseProblem, parse_number, query_pairs,
 };
+pub use options::{Overlay, Overlays, ViewOptions, motion_time_text};
 pub use plot::{PLOTS, PlotScene, PlotSpec};
 pub use preset::Preset;
 pub use readouts::{
@@ -56,9 +61,18 @@ impl Scene {
     }
 }
 
-/// The whole scene for `controls`.
+/// The whole scene for `controls`, with every overlay and the arm at the
+/// start of the step.
 pub fn view(controls: &Controls) -> Result<Scene, kinematics::InputError> {
-    let analysis = analyse(controls)?;
+    view_with(controls, &ViewOptions::default())
+}
+
+/// The whole scene for `controls` with the overlays and motion time of `options`.
+pub fn view_with(
+    controls: &Controls,
+    options: &ViewOptions,
+) -> Result<Scene, kinematics::InputError> {
+    let analysis = analyse_with(controls, options)?;
     Ok(Scene {
         jacobian: jacobian_cells(&analysis),
         readouts: readouts(&analysis),

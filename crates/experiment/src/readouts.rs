@@ -2,7 +2,7 @@
 //! short announcement for screen readers.
 
 use kinematics::format::{fixed, pair};
-use kinematics::{DVec2, Singularity};
+use kinematics::{DVec2, LocalSlope, Singularity};
 
 use crate::analysis::Analysis;
 use crate::controls::ControlId;
@@ -21,7 +21,7 @@ pub struct Readout {
 }
 
 /// The keys of [`readouts`], in order.
-pub const READOUT_KEYS: [&str; 12] = [
+pub const READOUT_KEYS: [&str; 14] = [
     "tip",
     "shoulder",
     "elbow",
@@ -29,11 +29,13 @@ pub const READOUT_KEYS: [&str; 12] = [
     "speed",
     "rank",
     "determinant",
+    "singular-values",
     "duration",
     "angle-change",
     "linear",
     "exact",
     "error",
+    "slope",
 ];
 
 /// The Jacobian's four entries as shown: rows x, y; columns q₁, q₂; 3 decimals.
@@ -91,6 +93,12 @@ pub fn readouts(analysis: &Analysis) -> Vec<Readout> {
             "m²/rad²",
         ),
         readout(
+            "singular-values",
+            "Singular values σ₁, σ₂",
+            singular_values_text(analysis),
+            "m/rad",
+        ),
+        readout(
             "duration",
             "Step duration",
             fixed(analysis.controls.get(ControlId::Duration), 2),
@@ -110,7 +118,29 @@ pub fn readouts(analysis: &Analysis) -> Vec<Readout> {
         ),
         readout("exact", "Exact step position", pair(step.exact, 3), "m"),
         readout("error", "Step error", fixed(step.error, 6), "m"),
+        readout(
+            "slope",
+            "Error slope at Δt (log-log)",
+            slope_text(analysis.convergence.slope),
+            "",
+        ),
     ]
+}
+
+/// "1.618, 0.618": σ₁ then σ₂, three decimals; σ₂ is exactly 0 at rank 1.
+pub(crate) fn singular_values_text(analysis: &Analysis) -> String {
+    let [major, minor] = analysis.ellipse.singular_values;
+    format!("{}, {}", fixed(major, 3), fixed(minor, 3))
+}
+
+/// The measured slope to two decimals, or in words why there is none.
+pub(crate) fn slope_text(slope: LocalSlope) -> String {
+    match slope {
+        LocalSlope::Measured(value) => fixed(value, 2),
+        LocalSlope::NoMotion => "none: rates are zero".to_owned(),
+        LocalSlope::NoStep => "none: Δt is zero".to_owned(),
+        LocalSlope::BelowFloor => "none: no error".to_owned(),
+    }
 }
 
 /// "2 of 2" or "1 of 2".

@@ -47,11 +47,13 @@ fn default_state_shows_the_worked_example() {
             ("speed", "0.500"),
             ("rank", "2 of 2"),
             ("determinant", "1.000"),
+            ("singular-values", "1.618, 0.618"),
             ("duration", "0.20"),
             ("angle-change", "(0.100, -0.100)"),
             ("linear", "(1.000, 1.100)"),
             ("exact", "(0.995, 1.100)"),
             ("error", "0.004999"),
+            ("slope", "2.00"),
         ]
     );
     assert!(scene.status.starts_with("Full rank"), "{}", scene.status);

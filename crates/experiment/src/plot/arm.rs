@@ -1,13 +1,18 @@
 //! Plot 1, "Arm and step positions": the links and joints, the current tip,
-//! the linear prediction and the exact position after the step.
+//! the linear prediction and the exact position after the step; with the
+//! overlays, the velocity ellipse at the tip and the motion over the step
+//! (the exact tip path, an arc, beside the straight linear path, and the arm
+//! at the time the motion control shows).
 
 use kinematics::DVec2;
 use kinematics::format::{fixed, pair};
 
 use super::axes::Frame;
+use super::path::{PathSink, SvgPath};
 use super::{LegendEntry, Mark, PlotScene, PlotSpec, Swatch, Tag, px};
 use crate::analysis::Analysis;
 use crate::controls::ControlId;
+use crate::options::Overlay;
 
 /// The arm plot.
 pub const SPEC: PlotSpec = PlotSpec {
@@ -18,21 +23,43 @@ pub const SPEC: PlotSpec = PlotSpec {
             class: "mark-link",
             label: "Links and joints",
             swatch: Swatch::Line,
+            overlay: None,
         },
         LegendEntry {
             class: "mark-tip",
             label: "Current tip",
             swatch: Swatch::Dot,
+            overlay: None,
         },
         LegendEntry {
             class: "mark-linear",
             label: "Linear prediction f(q) + JΔq",
             swatch: Swatch::OpenSquare,
+            overlay: None,
         },
         LegendEntry {
             class: "mark-exact",
             label: "Exact step f(q + Δq)",
             swatch: Swatch::FilledSquare,
+            overlay: None,
+        },
+        LegendEntry {
+            class: "mark-ellipse",
+            label: "Velocity ellipse: J × every unit rate pair, over 0.5 s",
+            swatch: Swatch::Line,
+            overlay: Some(Overlay::Ellipse),
+        },
+        LegendEntry {
+            class: "mark-path-exact",
+            label: "Exact tip path during the step",
+            swatch: Swatch::Line,
+            overlay: Some(Overlay::Motion),
+        },
+        LegendEntry {
+            class: "mark-path-linear",
+            label: "Linear path f(q) + J q̇ t (dashed)",
+            swatch: Swatch::Line,
+            overlay: Some(Overlay::Motion),
         },
     ],
     scene,
@@ -42,21 +69,76 @@ pub const SPEC: PlotSpec = PlotSpec {
 const LINEAR_HALF: f64 = 8.0;
 const EXACT_HALF: f64 = 3.5;
 
+/// The ellipse is J applied to unit rates, a velocity in m/s; drawn as the
+/// displacement over this many seconds it shares the plot's metres and stays
+/// about the size of a link.
+pub const ELLIPSE_SECONDS: f64 = 0.5;
+/// Points on the ellipse outline, enough to look smooth at this size.
+const ELLIPSE_POINTS: usize = 72;
+
 fn scene(analysis: &Analysis) -> PlotScene {
     let step = &analysis.step;
+    let overlays = analysis.options.overlays;
+    let show_ellipse = overlays.contains(Overlay::Ellipse);
+    let show_motion = overlays.contains(Overlay::Motion);
+    let motion = &analysis.motion;
+    let moved = show_motion && analysis.options.motion_fraction() > 0.0;
+    let (elbow_now, tip_now) = if show_motion {
+        (motion.pose.elbow, motion.pose.tip)
+    } else {
+        (analysis.elbow, analysis.tip)
+    };
+
+    let ellipse = &analysis.ellipse;
+    let [major, minor] = ellipse.semi_axes().map(|axis| axis * ELLIPSE_SECONDS);
+    // Half the ellipse's bounding box: the widest reach of σ₁cos t u₁ + σ₂sin t u₂ per axis.
+    let ellipse_half = DVec2::new(major.x.hypot(minor.x), major.y.hypot(minor.y));
     let reach = analysis.arm.reach();
-    let extent = [analysis.elbow, analysis.tip, step.linear, step.exact]
+    let mut extent = [analysis.elbow, analysis.tip, step.linear, step.exact]
         .iter()
         .fold(reach, |widest, point| {
             widest.max(point.x.abs()).max(point.y.abs())
         });
+    if show_ellipse {
+        let corner = analysis.tip.abs() + ellipse_half;
+        extent = extent.max(corner.x).max(corner.y);
+    }
     let frame = Frame::fit(extent, 1.0);
 
     let shoulder = frame.to_px(DVec2::ZERO);
-    let elbow = frame.to_px(analysis.elbow);
-    let tip = frame.to_px(analysis.tip);
+    let start_elbow = frame.to_px(analysis.elbow);
+    let start_tip = frame.to_px(analysis.tip);
+    let elbow = frame.to_px(elbow_now);
+    let tip = frame.to_px(tip_now);
     let linear = frame.to_px(step.linear);
     let exact = frame.to_px(step.exact);
+    let linear_now = frame.to_px(motion.linear);
+
+    let mut outline = SvgPath::default();
+    if ellipse.is_degenerate() {
+        outline.move_to(frame.to_px(analysis.tip - major));
+        outline.line_to(frame.to_px(analysis.tip + major));
+    } else {
+        for index in 0..ELLIPSE_POINTS {
+            let angle = std::f64::consts::TAU * index as f64 / ELLIPSE_POINTS as f64;
+            let point = frame.to_px(analysis.tip + ellipse.point_at(angle) * ELLIPSE_SECONDS);
+            if index == 0 {
+                outline.move_to(point);
+            } else {
+                outline.line_to(point);
+            }
+        }
+        outline.close();
+    }
+    let mut exact_path = SvgPath::default();
+    for (index, point) in motion.path.iter().enumerate() {
+        let point = frame.to_px(*point);
+        if index == 0 {
+            exact_path.move_to(point);
+        } else {
+            exact_path.line_to(point);
+        }
+    }
 
     let mut marks = frame.marks("x (m)", "y (m)");
     marks.extend([
@@ -64,18 +146,43 @@ fn scene(analysis: &Analysis) -> PlotScene {
             .attr("cx", px(shoulder.x))
             .attr("cy", px(shoulder.y))
             .attr("r", px(reach * frame.scale())),
+        Mark::new("ellipse", Tag::Path, "mark-ellipse")
+            .attr("d", outline.0)
+            .shown(show_ellipse),
+        line(
+            "ellipse-major",
+            "mark-ellipse-axis",
+            start_tip,
+            frame.to_px(analysis.tip + major),
+        )
+        .shown(show_ellipse),
+        line(
+            "ellipse-minor",
+            "mark-ellipse-axis",
+            start_tip,
+            frame.to_px(analysis.tip + minor),
+        )
+        .shown(show_ellipse && !ellipse.is_degenerate()),
+        line("start-upper-link", "mark-ghost", shoulder, start_elbow).shown(moved),
+        line("start-fore-link", "mark-ghost", start_elbow, start_tip).shown(moved),
+        line("path-linear", "mark-path-linear", start_tip, linear).shown(show_motion),
+        Mark::new("path-exact", Tag::Path, "mark-path-exact")
+            .attr("d", exact_path.0)
+            .shown(show_motion),
         line("upper-link", "mark-link", shoulder, elbow),
         line("fore-link", "mark-link", elbow, tip),
         circle("shoulder-joint", "mark-joint", shoulder, 5.0),
         circle("elbow-joint", "mark-joint", elbow, 4.0),
+        circle("start-tip", "mark-start", start_tip, 3.0).shown(moved),
         // The tip dot is drawn first and larger than the exact square, so a
         // rim of it shows even when the step has not moved the tip.
         circle("tip", "mark-tip", tip, 6.0),
         square("exact", "mark-exact", exact, EXACT_HALF),
         square("linear", "mark-linear", linear, LINEAR_HALF),
+        circle("linear-now", "mark-linear-now", linear_now, 3.5).shown(moved),
     ]);
 
-    let description = format!(
+    let mut description = format!(
         "Arm and step positions in metres, axes from {range} on both x and y. Shoulder at the \
          origin, elbow at {elbow}, tip at {tip}. After {duration} s with the rates held, the \
          linear prediction is at {linear} and the exact step at {exact}, {error} m apart.",
@@ -87,6 +194,42 @@ fn scene(analysis: &Analysis) -> PlotScene {
         exact = pair(step.exact, 3),
         error = fixed(step.error, 6),
     );
+    if show_ellipse {
+        let [sigma_major, sigma_minor] = ellipse.singular_values;
+        description.push(' ');
+        description.push_str(&if ellipse.is_degenerate() {
+            format!(
+                "The velocity ellipse at the tip has collapsed to a segment along {}: σ₁ = {} and \
+                 σ₂ = 0 m/rad, so no rates move the tip across it.",
+                pair(ellipse.axes[0], 3),
+                fixed(sigma_major, 3),
+            )
+        } else {
+            format!(
+                "The velocity ellipse at the tip, J applied to every rate pair of length 1 rad/s \
+                 and drawn over {} s, has semi-axes σ₁ = {} and σ₂ = {} m/rad, the longer along {}.",
+                fixed(ELLIPSE_SECONDS, 1),
+                fixed(sigma_major, 3),
+                fixed(sigma_minor, 3),
+                pair(ellipse.axes[0], 3),
+            )
+        });
+    }
+    if show_motion {
+        description.push_str(
+            " The exact tip path runs from the tip to the exact step beside the straight \
+             dashed path of the linear prediction.",
+        );
+        if moved {
+            description.push_str(&format!(
+                " The arm is drawn {} s into the step, its tip at {} where the linear model \
+                 says {}; the arm at the start is drawn faint.",
+                fixed(motion.time, 2),
+                pair(motion.pose.tip, 3),
+                pair(motion.linear, 3),
+            ));
+        }
+    }
     PlotScene { description, marks }
 }
 

@@ -8,8 +8,8 @@ use super::{Mark, SIZE, Tag, px};
 use crate::plot::path::{PathSink, SvgPath};
 
 /// Left and bottom margins hold tick labels; the plot area is square.
-const LEFT: f64 = 44.0;
-const TOP: f64 = 12.0;
+pub(crate) const LEFT: f64 = 44.0;
+pub(crate) const TOP: f64 = 12.0;
 /// The side of the square plot area in user units.
 pub const INNER: f64 = SIZE - LEFT - 12.0;
 

@@ -7,11 +7,14 @@
 
 pub mod arm;
 pub mod axes;
+pub mod convergence;
+pub mod log_axes;
 pub mod path;
 pub mod svg;
 pub mod velocity;
 
 use crate::analysis::Analysis;
+use crate::options::Overlay;
 
 /// The side of every plot's square viewBox, in SVG user units.
 pub const SIZE: f64 = 320.0;
@@ -119,6 +122,9 @@ pub struct LegendEntry {
     pub label: &'static str,
     /// How the swatch is drawn.
     pub swatch: Swatch,
+    /// The overlay whose marks it explains, hidden with it; `None` for marks
+    /// that are always drawn.
+    pub overlay: Option<Overlay>,
 }
 
 /// A plot's state-dependent content.
@@ -144,7 +150,7 @@ pub struct PlotSpec {
 }
 
 /// Every plot, in display order.
-pub const PLOTS: [PlotSpec; 2] = [arm::SPEC, velocity::SPEC];
+pub const PLOTS: [PlotSpec; 3] = [arm::SPEC, velocity::SPEC, convergence::SPEC];
 
 /// A coordinate in SVG user units, two decimals (a hundredth of a pixel or so).
 pub(crate) fn px(value: f64) -> String {

@@ -1,13 +1,16 @@
 //! Plot 2, "Velocity contributions": the shoulder's and the elbow's share of
-//! the tip velocity and their sum, as arrows from the origin.
+//! the tip velocity and their sum, as arrows from the origin; at rank 1, with
+//! the null-space overlay, the one line every velocity lies on and the rates
+//! that give none.
 
-use kinematics::DVec2;
 use kinematics::format::{fixed, pair};
+use kinematics::{DVec2, Singularity};
 
 use super::axes::Frame;
 use super::path::{PointList, arrow_head};
 use super::{LegendEntry, Mark, PlotScene, PlotSpec, Swatch, Tag, px};
 use crate::analysis::Analysis;
+use crate::options::Overlay;
 
 /// The velocity plot.
 pub const SPEC: PlotSpec = PlotSpec {
@@ -18,16 +21,25 @@ pub const SPEC: PlotSpec = PlotSpec {
             class: "mark-shoulder",
             label: "Shoulder: column 1 × q̇₁ (dashed)",
             swatch: Swatch::Line,
+            overlay: None,
         },
         LegendEntry {
             class: "mark-elbow",
             label: "Elbow: column 2 × q̇₂ (dotted)",
             swatch: Swatch::Line,
+            overlay: None,
         },
         LegendEntry {
             class: "mark-sum",
             label: "Sum: tip velocity (solid)",
             swatch: Swatch::Line,
+            overlay: None,
+        },
+        LegendEntry {
+            class: "mark-reachable",
+            label: "Rank 1: the only line velocities can lie on",
+            swatch: Swatch::Line,
+            overlay: Some(Overlay::NullSpace),
         },
     ],
     scene,
@@ -46,6 +58,17 @@ fn scene(analysis: &Analysis) -> PlotScene {
     let frame = Frame::fit(extent, 1.0);
 
     let mut marks = frame.marks("vₓ (m/s)", "vᵧ (m/s)");
+    let null_space = match analysis.singularity {
+        Singularity::RankOne {
+            null_rates,
+            reachable,
+            ..
+        } if analysis.options.overlays.contains(Overlay::NullSpace) => {
+            Some((null_rates, reachable))
+        }
+        _ => None,
+    };
+    marks.extend(null_space_marks(&frame, null_space));
     marks.extend(arrow(
         &frame,
         ["shoulder-shaft", "shoulder-head"],
@@ -79,7 +102,7 @@ fn scene(analysis: &Analysis) -> PlotScene {
             format!("{} m/s (zero, no arrow)", pair(vector, 3))
         }
     };
-    let description = format!(
+    let mut description = format!(
         "Velocity contributions in metres per second, axes from {range} on both vₓ and vᵧ. \
          Shoulder contribution {shoulder}, elbow contribution {elbow}, their sum, the tip \
          velocity, {sum}; speed {speed} m/s.",
@@ -89,7 +112,58 @@ fn scene(analysis: &Analysis) -> PlotScene {
         sum = describe(vectors[2]),
         speed = fixed(analysis.velocity.length(), 3),
     );
+    if let Some((null_rates, reachable)) = null_space {
+        description.push_str(&format!(
+            " At this singular pose every tip velocity lies on the dashed line along {}; the \
+             null-space rates {} rad/s, and any multiple of them, give zero velocity.",
+            pair(reachable, 3),
+            pair(null_rates, 3),
+        ));
+    }
     PlotScene { description, marks }
+}
+
+/// The line through the origin along the one reachable direction, across the
+/// whole frame, and a note naming the null-space rates; all hidden at full
+/// rank or with the overlay off.
+fn null_space_marks(frame: &Frame, null_space: Option<(DVec2, DVec2)>) -> [Mark; 3] {
+    let (null_rates, reachable) = null_space.unwrap_or((DVec2::ZERO, DVec2::ZERO));
+    // Stretch the unit direction until its larger component meets the frame edge.
+    let widest = reachable.x.abs().max(reachable.y.abs());
+    let half = if widest > 0.0 {
+        reachable * (frame.half_width / widest)
+    } else {
+        DVec2::ZERO
+    };
+    let (from, to) = (frame.to_px(-half), frame.to_px(half));
+    let corner = frame.to_px(DVec2::splat(frame.half_width));
+    let shown = null_space.is_some();
+    [
+        Mark::new("reachable-line", Tag::Line, "mark-reachable")
+            .attr("x1", px(from.x))
+            .attr("y1", px(from.y))
+            .attr("x2", px(to.x))
+            .attr("y2", px(to.y))
+            .shown(shown),
+        Mark::new("null-space-label", Tag::Text, "plot-note plot-note-end")
+            .attr("x", px(corner.x - 6.0))
+            .attr("y", px(corner.y + 16.0))
+            .with_text(if shown {
+                format!("Null space: q̇ ∝ {} rad/s", pair(null_rates, 3))
+            } else {
+                String::new()
+            })
+            .shown(shown),
+        Mark::new("null-space-note", Tag::Text, "plot-note plot-note-end")
+            .attr("x", px(corner.x - 6.0))
+            .attr("y", px(corner.y + 30.0))
+            .with_text(if shown {
+                "gives zero tip velocity".to_owned()
+            } else {
+                String::new()
+            })
+            .shown(shown),
+    ]
 }
 
 /// A vector is drawn unless both components read as 0.000 m/s.

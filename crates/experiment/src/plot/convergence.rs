@@ -1,0 +1,213 @@
+//! Plot 3, "Step error against step duration": the error of the linear
+//! prediction for every Δt from 1 ms to 1 s on log-log axes, the current Δt,
+//! and a line of slope 2 through it. Where the curve runs parallel to that
+//! line, halving Δt quarters the error; where it bends away, the linear model
+//! has stopped being local.
+
+use kinematics::DVec2;
+use kinematics::format::fixed;
+use kinematics::{ErrorSample, LocalSlope};
+
+use super::log_axes::{LogFrame, log10_or, power_of_ten, scientific};
+use super::path::{PathSink, SvgPath};
+use super::{LegendEntry, Mark, PlotScene, PlotSpec, Swatch, Tag, px};
+use crate::analysis::Analysis;
+use crate::controls::ControlId;
+use crate::readouts::slope_text;
+
+/// The convergence plot.
+pub const SPEC: PlotSpec = PlotSpec {
+    key: "convergence",
+    title: "Step error against step duration (m)",
+    legend: &[
+        LegendEntry {
+            class: "mark-curve",
+            label: "Step error ‖p_exact − p_linear‖ (solid)",
+            swatch: Swatch::Line,
+            overlay: None,
+        },
+        LegendEntry {
+            class: "mark-reference",
+            label: "Slope 2 through the current point, error ∝ Δt² (wide band)",
+            swatch: Swatch::Line,
+            overlay: None,
+        },
+        LegendEntry {
+            class: "mark-current",
+            label: "Current Δt",
+            swatch: Swatch::Dot,
+            overlay: None,
+        },
+    ],
+    scene,
+};
+
+/// The decades of the Δt axis: 10⁻³ s to 10⁰ s.
+const X_LOW: i32 = -3;
+const X_HIGH: i32 = 0;
+
+fn scene(analysis: &Analysis) -> PlotScene {
+    let convergence = &analysis.convergence;
+    let floor = convergence.floor;
+    let samples = &convergence.samples;
+    let duration = analysis.controls.get(ControlId::Duration);
+    let error = analysis.step.error;
+    let frame = LogFrame::fit(
+        X_LOW,
+        X_HIGH,
+        samples
+            .iter()
+            .map(|sample| sample.error)
+            .chain(std::iter::once(error)),
+        floor,
+    );
+    let has_curve = samples.iter().any(|sample| sample.error >= floor);
+
+    let mut curve = SvgPath::default();
+    for (index, sample) in samples.iter().enumerate() {
+        let point = frame.point_px(sample.duration, sample.error);
+        if index == 0 {
+            curve.move_to(point);
+        } else {
+            curve.line_to(point);
+        }
+    }
+
+    let current_shown = (1e-3..=1.0).contains(&duration) && error >= floor;
+    let anchor = if current_shown {
+        Some(ErrorSample { duration, error })
+    } else {
+        samples.iter().copied().find(|sample| sample.error >= floor)
+    };
+    let reference = anchor.and_then(|anchor| slope_two_line(&frame, anchor));
+    let current = frame.point_px(duration.max(1e-3), error.max(floor));
+
+    let top_left = frame.to_px(DVec2::new(f64::from(X_LOW), f64::from(frame.y_high)));
+    let bottom_right = frame.to_px(DVec2::new(f64::from(X_HIGH), f64::from(frame.y_low)));
+    let centre = (top_left + bottom_right) / 2.0;
+    let duration_text = fixed(duration, 2);
+    let note = if has_curve {
+        String::new()
+    } else if matches!(convergence.slope, LocalSlope::NoMotion) {
+        "Zero rates: no error at any Δt".to_owned()
+    } else {
+        "The linear step is exact here".to_owned()
+    };
+
+    let mut marks = frame.marks("Δt (s)", "error (m)");
+    marks.extend([
+        Mark::new("reference", Tag::Path, "mark-reference")
+            .attr("d", reference.clone().unwrap_or_default().0)
+            .shown(reference.is_some()),
+        Mark::new("curve", Tag::Path, "mark-curve")
+            .attr("d", curve.0)
+            .shown(has_curve),
+        Mark::new("current", Tag::Circle, "mark-current")
+            .attr("cx", px(current.x))
+            .attr("cy", px(current.y))
+            .attr("r", px(5.0))
+            .shown(current_shown),
+        Mark::new("slope-note", Tag::Text, "plot-note plot-note-end")
+            .attr("x", px(bottom_right.x - 6.0))
+            .attr("y", px(bottom_right.y - 8.0))
+            .with_text(format!(
+                "slope at Δt = {duration_text} s: {}",
+                slope_text(convergence.slope)
+            )),
+        Mark::new("note", Tag::Text, "plot-note plot-note-centre")
+            .attr("x", px(centre.x))
+            .attr("y", px(centre.y))
+            .with_text(note)
+            .shown(!has_curve),
+    ]);
+
+    PlotScene {
+        description: describe(analysis, &frame, has_curve, current_shown),
+        marks,
+    }
+}
+
+/// An error as the readouts print it (six decimals) where that shows its
+/// digits, in scientific notation below.
+fn error_text(error: f64) -> String {
+    if error >= 1e-4 {
+        fixed(error, 6)
+    } else {
+        scientific(error, 2)
+    }
+}
+
+/// The part of the line e = e₀(Δt/Δt₀)² through `anchor` that lies in the frame.
+fn slope_two_line(frame: &LogFrame, anchor: ErrorSample) -> Option<SvgPath> {
+    let x0 = log10_or(anchor.duration, f64::from(X_LOW));
+    let y0 = log10_or(anchor.error, f64::from(frame.y_low));
+    let y_at = |x: f64| y0 + 2.0 * (x - x0);
+    let x_at = |y: f64| x0 + (y - y0) / 2.0;
+    let (bottom, top) = (f64::from(frame.y_low), f64::from(frame.y_high));
+    let mut start = f64::from(X_LOW);
+    let mut end = f64::from(X_HIGH);
+    if y_at(start) < bottom {
+        start = x_at(bottom);
+    }
+    if y_at(end) > top {
+        end = x_at(top);
+    }
+    if start >= end {
+        return None;
+    }
+    let mut line = SvgPath::default();
+    line.move_to(frame.to_px(DVec2::new(start, y_at(start))));
+    line.line_to(frame.to_px(DVec2::new(end, y_at(end))));
+    Some(line)
+}
+
+fn describe(analysis: &Analysis, frame: &LogFrame, has_curve: bool, current_shown: bool) -> String {
+    let convergence = &analysis.convergence;
+    let duration = fixed(analysis.controls.get(ControlId::Duration), 2);
+    let axes = format!(
+        "Step error against step duration on log-log axes: Δt from 0.001 to 1 s, error from {}.",
+        frame.y_range_text()
+    );
+    if !has_curve {
+        let why = match convergence.slope {
+            LocalSlope::NoMotion => {
+                "Both rates are zero, so the joints do not move and the error is zero at every Δt; \
+                 there is no curve to draw."
+                    .to_owned()
+            }
+            _ => format!(
+                "The joints move, but the linear prediction stays within {} m of the exact step \
+                 at every Δt, so there is no curve to draw.",
+                power_of_ten(-12)
+            ),
+        };
+        return format!("{axes} {why}");
+    }
+    let first = convergence.samples[0];
+    let last = convergence.samples[convergence.samples.len() - 1];
+    let span = format!(
+        "The error grows from {} m at 0.001 s to {} m at 1 s.",
+        error_text(first.error),
+        error_text(last.error)
+    );
+    let current = if current_shown {
+        let slope = match convergence.slope {
+            LocalSlope::Measured(_) => format!(
+                "the local slope is {}; at a slope of 2, halving Δt quarters the error",
+                slope_text(convergence.slope)
+            ),
+            _ => format!("the local slope is {}", slope_text(convergence.slope)),
+        };
+        format!(
+            "At the current Δt = {duration} s the error is {} m and {slope}. A wide band of \
+             slope 2 passes through the current point.",
+            error_text(analysis.step.error)
+        )
+    } else {
+        format!(
+            "The current Δt = {duration} s is off the axis, so no point is marked; the band of \
+             slope 2 starts from the curve at 0.001 s."
+        )
+    };
+    format!("{axes} {span} {current}")
+}
