@@ -7,6 +7,8 @@ use kinematics::{
 };
 
 use crate::controls::{ControlId, Controls};
+use crate::manipulation::settle;
+use crate::manipulation_view::{ManipulationAnalysis, analyse_manipulation};
 use crate::options::ViewOptions;
 
 /// Durations on the convergence curve: 20 per decade from 10⁻³ s to 1 s.
@@ -53,6 +55,8 @@ pub struct Analysis {
     pub convergence: Convergence,
     /// The arm part way through the step, and the exact path over all of it.
     pub motion: Motion,
+    /// The loss and gradients, a requested velocity's rates, a held tip.
+    pub manipulation: ManipulationAnalysis,
 }
 
 /// The step error over a range of durations for the current posture and rates.
@@ -87,7 +91,14 @@ pub fn analyse(controls: &Controls) -> Result<Analysis, InputError> {
 
 /// Computes everything for `controls` and `options`.
 pub fn analyse_with(controls: &Controls, options: &ViewOptions) -> Result<Analysis, InputError> {
-    let arm = Arm::UNIT;
+    // A requested velocity sets the rates. The widget settles before it
+    // renders too, to move the sliders; settling twice changes nothing.
+    let (settled, manipulation) = settle(controls, &options.manipulation);
+    let controls = &settled;
+    let mut settled_options = *options;
+    settled_options.manipulation = manipulation;
+    let options = &settled_options;
+    let arm = manipulation.arm();
     let angles = Angles::from_degrees(
         controls.get(ControlId::ShoulderAngle),
         controls.get(ControlId::ElbowAngle),
@@ -114,6 +125,7 @@ pub fn analyse_with(controls: &Controls, options: &ViewOptions) -> Result<Analys
         step: finite_step(&arm, angles, rates, duration)?,
         convergence: convergence(&arm, angles, rates, duration)?,
         motion: motion(&arm, angles, rates, duration, options.motion_fraction())?,
+        manipulation: analyse_manipulation(controls, &manipulation, angles, rates)?,
     })
 }
 

@@ -285,6 +285,8 @@ impl Controls {
                     controls = next;
                     notices.extend(notice);
                 }
+                // Link lengths, the target and a request are read by `Manipulation::from_pairs`.
+                None if crate::manipulation::is_manipulation_key(key) => {}
                 None => notices.push(Notice {
                     control: None,
                     message: format!("Unknown setting “{}” ignored.", shorten(key)),
@@ -493,10 +495,29 @@ mod tests {
     #[test]
     fn parses_like_the_standard_library_for_typed_numbers() {
         for text in [
-            "0", "-0", "0.1", "0.25", "-0.75", "1.025", "0.925", "1e-1", "2.5E+2", "123456.789",
-            ".5", "5.", "180", "-180", "0.004999", "1.0000000000000002", "123456789012345678901",
+            "0",
+            "-0",
+            "0.1",
+            "0.25",
+            "-0.75",
+            "1.025",
+            "0.925",
+            "1e-1",
+            "2.5E+2",
+            "123456.789",
+            ".5",
+            "5.",
+            "180",
+            "-180",
+            "0.004999",
+            "1.0000000000000002",
+            "123456789012345678901",
         ] {
-            assert_eq!(parse_number(text), Ok(text.parse::<f64>().unwrap()), "{text}");
+            assert_eq!(
+                parse_number(text),
+                Ok(text.parse::<f64>().unwrap()),
+                "{text}"
+            );
         }
     }
 
@@ -509,7 +530,9 @@ mod tests {
 
     #[test]
     fn refuses_words_and_debris() {
-        for text in ["inf", "NaN", "infinity", "1.2.3", "1,000.5", "e5", "1e", "--1", "0x10", "1 2", "½"] {
+        for text in [
+            "inf", "NaN", "infinity", "1.2.3", "1,000.5", "e5", "1e", "--1", "0x10", "1 2", "½",
+        ] {
             assert_eq!(parse_number(text), Err(ParseProblem::NotANumber), "{text}");
         }
         assert_eq!(parse_number("1e999"), Err(ParseProblem::NotANumber));

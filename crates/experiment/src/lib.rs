@@ -15,6 +15,8 @@
 mod analysis;
 mod controls;
 pub mod exercise;
+pub mod manipulation;
+mod manipulation_view;
 mod options;
 pub mod plot;
 mod preset;
@@ -27,6 +29,10 @@ pub use analysis::{
 };
 pub use controls::{
     CONTROLS, ControlId, ControlSpec, Controls, Notice, ParseProblem, parse_number, query_pairs,
+};
+pub use manipulation::{Interaction, Interactions, Manipulation, SETTINGS, SettingId, SettingSpec};
+pub use manipulation_view::{
+    HANDLES, MANIPULATION_READOUTS, ManipulationAnalysis, ManipulationScene, manipulation_scene,
 };
 pub use options::{Overlay, Overlays, ViewOptions, motion_time_text};
 pub use plot::{PLOTS, PlotScene, PlotSpec};
@@ -49,6 +55,8 @@ pub struct Scene {
     pub announcement: String,
     /// One scene per entry of [`PLOTS`], in the same order.
     pub plots: Vec<PlotScene>,
+    /// The readouts, notes and handle labels of the interactions.
+    pub manipulation: ManipulationScene,
 }
 
 impl Scene {
@@ -79,5 +87,13 @@ pub fn view_with(
         status: status_sentence(&analysis),
         announcement: announcement(&analysis),
         plots: PLOTS.iter().map(|spec| (spec.scene)(&analysis)).collect(),
+        manipulation: manipulation_scene(
+            &analysis.manipulation,
+            &analysis.controls,
+            analysis.tip,
+            analysis.elbow,
+            analysis.velocity,
+            analysis.singularity.rank(),
+        ),
     })
 }

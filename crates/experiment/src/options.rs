@@ -5,6 +5,7 @@
 use kinematics::format::fixed;
 
 use crate::controls::{ControlId, Controls};
+use crate::manipulation::Manipulation;
 
 /// An optional layer drawn over a plot.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -87,6 +88,8 @@ impl Overlays {
 pub struct ViewOptions {
     /// The overlays to draw.
     pub overlays: Overlays,
+    /// The interactions, the link lengths, the loss target and any requested velocity.
+    pub manipulation: Manipulation,
     motion_fraction: f64,
 }
 
@@ -94,6 +97,7 @@ impl Default for ViewOptions {
     fn default() -> ViewOptions {
         ViewOptions {
             overlays: Overlays::ALL,
+            manipulation: Manipulation::default(),
             motion_fraction: 0.0,
         }
     }

@@ -8,6 +8,7 @@ use kinematics::DVec2;
 use kinematics::format::{fixed, pair};
 
 use super::axes::Frame;
+use super::manipulation;
 use super::path::{PathSink, SvgPath};
 use super::{LegendEntry, Mark, PlotScene, PlotSpec, Swatch, Tag, px};
 use crate::analysis::Analysis;
@@ -76,6 +77,31 @@ pub const ELLIPSE_SECONDS: f64 = 0.5;
 /// Points on the ellipse outline, enough to look smooth at this size.
 const ELLIPSE_POINTS: usize = 72;
 
+/// The plot's data range for a state: the reach and every point drawn, with
+/// the interactions' target and gradient arrow. The widget maps pointer
+/// positions through it.
+pub fn frame(analysis: &Analysis) -> Frame {
+    let step = &analysis.step;
+    let reach = analysis.arm.reach();
+    let mut extent = [analysis.elbow, analysis.tip, step.linear, step.exact]
+        .iter()
+        .fold(reach, |widest, point| {
+            widest.max(point.x.abs()).max(point.y.abs())
+        });
+    if analysis.options.overlays.contains(Overlay::Ellipse) {
+        let [major, minor] = analysis
+            .ellipse
+            .semi_axes()
+            .map(|axis| axis * ELLIPSE_SECONDS);
+        // Half the ellipse's bounding box: the widest reach of σ₁cos t u₁ + σ₂sin t u₂ per axis.
+        let ellipse_half = DVec2::new(major.x.hypot(minor.x), major.y.hypot(minor.y));
+        let corner = analysis.tip.abs() + ellipse_half;
+        extent = extent.max(corner.x).max(corner.y);
+    }
+    extent = extent.max(manipulation::arm_extent(analysis));
+    Frame::fit(extent, 1.0)
+}
+
 fn scene(analysis: &Analysis) -> PlotScene {
     let step = &analysis.step;
     let overlays = analysis.options.overlays;
@@ -91,19 +117,8 @@ fn scene(analysis: &Analysis) -> PlotScene {
 
     let ellipse = &analysis.ellipse;
     let [major, minor] = ellipse.semi_axes().map(|axis| axis * ELLIPSE_SECONDS);
-    // Half the ellipse's bounding box: the widest reach of σ₁cos t u₁ + σ₂sin t u₂ per axis.
-    let ellipse_half = DVec2::new(major.x.hypot(minor.x), major.y.hypot(minor.y));
     let reach = analysis.arm.reach();
-    let mut extent = [analysis.elbow, analysis.tip, step.linear, step.exact]
-        .iter()
-        .fold(reach, |widest, point| {
-            widest.max(point.x.abs()).max(point.y.abs())
-        });
-    if show_ellipse {
-        let corner = analysis.tip.abs() + ellipse_half;
-        extent = extent.max(corner.x).max(corner.y);
-    }
-    let frame = Frame::fit(extent, 1.0);
+    let frame = frame(analysis);
 
     let shoulder = frame.to_px(DVec2::ZERO);
     let start_elbow = frame.to_px(analysis.elbow);
@@ -181,6 +196,7 @@ fn scene(analysis: &Analysis) -> PlotScene {
         square("linear", "mark-linear", linear, LINEAR_HALF),
         circle("linear-now", "mark-linear-now", linear_now, 3.5).shown(moved),
     ]);
+    marks.extend(manipulation::arm_marks(analysis, &frame));
 
     let mut description = format!(
         "Arm and step positions in metres, axes from {range} on both x and y. Shoulder at the \
@@ -230,6 +246,7 @@ fn scene(analysis: &Analysis) -> PlotScene {
             ));
         }
     }
+    description.push_str(&manipulation::arm_description(analysis));
     PlotScene { description, marks }
 }
 

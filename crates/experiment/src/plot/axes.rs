@@ -84,6 +84,14 @@ impl Frame {
         centre + DVec2::new(point.x, -point.y) * self.scale()
     }
 
+    /// A point in SVG user units back in data units: the inverse of
+    /// [`Frame::to_px`], for pointer positions.
+    pub fn to_data(&self, user: DVec2) -> DVec2 {
+        let centre = DVec2::new(LEFT + INNER / 2.0, TOP + INNER / 2.0);
+        let offset = (user - centre) / self.scale();
+        DVec2::new(offset.x, -offset.y)
+    }
+
     /// The tick values from −h to h.
     pub fn ticks(&self) -> Vec<f64> {
         let count = (self.half_width / self.tick_step + 1e-9).floor() as i64;

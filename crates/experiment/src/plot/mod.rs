@@ -9,6 +9,7 @@ pub mod arm;
 pub mod axes;
 pub mod convergence;
 pub mod log_axes;
+pub mod manipulation;
 pub mod path;
 pub mod svg;
 pub mod velocity;

@@ -7,6 +7,7 @@ use kinematics::format::{fixed, pair};
 use kinematics::{DVec2, Singularity};
 
 use super::axes::Frame;
+use super::manipulation;
 use super::path::{PointList, arrow_head};
 use super::{LegendEntry, Mark, PlotScene, PlotSpec, Swatch, Tag, px};
 use crate::analysis::Analysis;
@@ -45,6 +46,22 @@ pub const SPEC: PlotSpec = PlotSpec {
     scene,
 };
 
+/// The plot's data range for a state: every arrow, and a requested velocity.
+/// The widget maps pointer positions through it.
+pub fn frame(analysis: &Analysis) -> Frame {
+    let contributions = &analysis.contributions;
+    let extent = [
+        contributions.shoulder,
+        contributions.elbow,
+        analysis.velocity,
+    ]
+    .iter()
+    .fold(manipulation::velocity_extent(analysis), |widest, v| {
+        widest.max(v.x.abs()).max(v.y.abs())
+    });
+    Frame::fit(extent, 1.0)
+}
+
 fn scene(analysis: &Analysis) -> PlotScene {
     let contributions = &analysis.contributions;
     let vectors = [
@@ -52,10 +69,7 @@ fn scene(analysis: &Analysis) -> PlotScene {
         contributions.elbow,
         analysis.velocity,
     ];
-    let extent = vectors
-        .iter()
-        .fold(0.0_f64, |widest, v| widest.max(v.x.abs()).max(v.y.abs()));
-    let frame = Frame::fit(extent, 1.0);
+    let frame = frame(analysis);
 
     let mut marks = frame.marks("vₓ (m/s)", "vᵧ (m/s)");
     let null_space = match analysis.singularity {
@@ -69,6 +83,7 @@ fn scene(analysis: &Analysis) -> PlotScene {
         _ => None,
     };
     marks.extend(null_space_marks(&frame, null_space));
+    marks.extend(manipulation::velocity_underlay(analysis, &frame));
     marks.extend(arrow(
         &frame,
         ["shoulder-shaft", "shoulder-head"],
@@ -94,6 +109,7 @@ fn scene(analysis: &Analysis) -> PlotScene {
             .attr("cy", px(origin.y))
             .attr("r", px(2.5)),
     );
+    marks.push(manipulation::velocity_handle(analysis, &frame));
 
     let describe = |vector: DVec2| {
         if is_drawn(vector) {
@@ -120,6 +136,7 @@ fn scene(analysis: &Analysis) -> PlotScene {
             pair(null_rates, 3),
         ));
     }
+    description.push_str(&manipulation::velocity_description(analysis));
     PlotScene { description, marks }
 }
 

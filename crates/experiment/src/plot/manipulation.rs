@@ -1,0 +1,217 @@
+//! The marks the interactions add to the arm and velocity plots: the inner
+//! reach circle of unequal links, the loss target and its gradient arrow at
+//! the tip, the requested velocity, and the handles a reader drags.
+//!
+//! Handles are transparent circles drawn last, so they sit on top for the
+//! pointer; they are hidden (and so not focusable) when their interaction is off.
+
+use kinematics::DVec2;
+use kinematics::format::pair;
+
+use super::axes::Frame;
+use super::path::{PointList, arrow_head};
+use super::{Mark, Tag, px};
+use crate::analysis::Analysis;
+use crate::manipulation::Interaction;
+
+/// The radius of a handle's hit area, in user units (about 26 px across at
+/// the usual size, comfortable for a finger).
+pub const HANDLE_RADIUS: f64 = 13.0;
+/// Half the arms of the target's cross, in user units.
+const TARGET_HALF: f64 = 8.0;
+
+/// The largest |coordinate| the arm plot must show for the interactions, m.
+pub(crate) fn arm_extent(analysis: &Analysis) -> f64 {
+    let manipulation = &analysis.manipulation;
+    if !manipulation
+        .state
+        .interactions
+        .contains(Interaction::Gradient)
+    {
+        return 0.0;
+    }
+    let target = manipulation.state.target();
+    let gradient_head = analysis.tip + manipulation.gradient.position_gradient;
+    [target, gradient_head]
+        .iter()
+        .fold(0.0_f64, |widest, point| {
+            widest.max(point.x.abs()).max(point.y.abs())
+        })
+}
+
+/// The arm plot's interaction marks, in a fixed order.
+pub(crate) fn arm_marks(analysis: &Analysis, frame: &Frame) -> Vec<Mark> {
+    let manipulation = &analysis.manipulation;
+    let interactions = manipulation.state.interactions;
+    let gradient_on = interactions.contains(Interaction::Gradient);
+    let drag_on = interactions.contains(Interaction::DragArm);
+    let shoulder = frame.to_px(DVec2::ZERO);
+    let tip = frame.to_px(analysis.tip);
+    let elbow = frame.to_px(analysis.elbow);
+    let target = frame.to_px(manipulation.state.target());
+    let gradient = manipulation.gradient.position_gradient;
+
+    let mut cross = super::path::SvgPath::default();
+    {
+        use super::path::PathSink;
+        cross.move_to(target - DVec2::new(TARGET_HALF, 0.0));
+        cross.line_to(target + DVec2::new(TARGET_HALF, 0.0));
+        cross.move_to(target - DVec2::new(0.0, TARGET_HALF));
+        cross.line_to(target + DVec2::new(0.0, TARGET_HALF));
+    }
+    let mut marks = vec![
+        Mark::new("reach-inner", Tag::Circle, "mark-reach")
+            .attr("cx", px(shoulder.x))
+            .attr("cy", px(shoulder.y))
+            .attr("r", px(manipulation.inner_reach * frame.scale()))
+            .shown(manipulation.inner_reach > 0.0),
+        Mark::new("target", Tag::Circle, "mark-target")
+            .attr("cx", px(target.x))
+            .attr("cy", px(target.y))
+            .attr("r", px(TARGET_HALF * 0.75))
+            .shown(gradient_on),
+        Mark::new("target-cross", Tag::Path, "mark-target")
+            .attr("d", cross.0)
+            .shown(gradient_on),
+    ];
+    marks.extend(arrow(
+        ["gradient-shaft", "gradient-head"],
+        "mark-gradient",
+        tip,
+        frame.to_px(analysis.tip + gradient),
+        gradient_on && is_drawn(gradient),
+    ));
+    marks.extend([
+        handle("target-handle", target, gradient_on),
+        handle("elbow-handle", elbow, drag_on),
+        handle("tip-handle", tip, drag_on),
+    ]);
+    marks
+}
+
+/// The largest |coordinate| the velocity plot must show for a request, m/s.
+pub(crate) fn velocity_extent(analysis: &Analysis) -> f64 {
+    analysis
+        .manipulation
+        .request
+        .map_or(0.0, |(asked, _)| asked.x.abs().max(asked.y.abs()))
+}
+
+/// The velocity plot's request marks, drawn under the contribution arrows:
+/// the requested velocity and the shortfall from what the rates deliver.
+pub(crate) fn velocity_underlay(analysis: &Analysis, frame: &Frame) -> Vec<Mark> {
+    let manipulation = &analysis.manipulation;
+    let on = manipulation
+        .state
+        .interactions
+        .contains(Interaction::RequestVelocity);
+    let origin = frame.to_px(DVec2::ZERO);
+    let delivered = frame.to_px(analysis.velocity);
+    let (asked, shown) = match manipulation.request {
+        Some((asked, _)) => (asked, on),
+        None => (analysis.velocity, false),
+    };
+    let asked_px = frame.to_px(asked);
+    let gap = asked - analysis.velocity;
+    let mut marks = Vec::new();
+    marks.extend(arrow(
+        ["request-shaft", "request-head"],
+        "mark-request",
+        origin,
+        asked_px,
+        shown && is_drawn(asked),
+    ));
+    marks.push(
+        Mark::new("shortfall", Tag::Line, "mark-shortfall")
+            .attr("x1", px(delivered.x))
+            .attr("y1", px(delivered.y))
+            .attr("x2", px(asked_px.x))
+            .attr("y2", px(asked_px.y))
+            .shown(shown && is_drawn(gap)),
+    );
+    marks
+}
+
+/// The velocity plot's handle, drawn last: at the requested velocity while
+/// there is one, else at the head of the tip-velocity arrow.
+pub(crate) fn velocity_handle(analysis: &Analysis, frame: &Frame) -> Mark {
+    let manipulation = &analysis.manipulation;
+    let on = manipulation
+        .state
+        .interactions
+        .contains(Interaction::RequestVelocity);
+    let at = manipulation
+        .request
+        .map_or(analysis.velocity, |(asked, _)| asked);
+    handle("velocity-handle", frame.to_px(at), on)
+}
+
+/// A sentence for the arm plot's description about the target and gradient.
+pub(crate) fn arm_description(analysis: &Analysis) -> String {
+    let manipulation = &analysis.manipulation;
+    if !manipulation
+        .state
+        .interactions
+        .contains(Interaction::Gradient)
+    {
+        return String::new();
+    }
+    format!(
+        " The loss target is at {} and the position gradient at the tip is {}.",
+        pair(manipulation.state.target(), 3),
+        pair(manipulation.gradient.position_gradient, 3)
+    )
+}
+
+/// A sentence for the velocity plot's description about a request.
+pub(crate) fn velocity_description(analysis: &Analysis) -> String {
+    match analysis.manipulation.request {
+        Some((asked, resolved)) => format!(
+            " Requested velocity {} m/s; the part no rates can produce is {} m/s.",
+            pair(asked, 3),
+            pair(resolved.solution.unreachable_part, 3)
+        ),
+        None => String::new(),
+    }
+}
+
+/// A vector is drawn unless both components read as 0.000.
+fn is_drawn(vector: DVec2) -> bool {
+    vector.x.abs() >= 5e-4 || vector.y.abs() >= 5e-4
+}
+
+fn handle(key: &'static str, centre: DVec2, shown: bool) -> Mark {
+    Mark::new(key, Tag::Circle, "handle")
+        .attr("cx", px(centre.x))
+        .attr("cy", px(centre.y))
+        .attr("r", px(HANDLE_RADIUS))
+        .shown(shown)
+}
+
+/// A shaft and a head from `from` to `to` (user units), both hidden when not `shown`.
+fn arrow(
+    keys: [&'static str; 2],
+    class: &'static str,
+    from: DVec2,
+    to: DVec2,
+    shown: bool,
+) -> [Mark; 2] {
+    let mut head = PointList::default();
+    let shaft_end = if shown {
+        arrow_head(from, to, &mut head)
+    } else {
+        head.0 = format!("{0},{1} {0},{1} {0},{1}", px(from.x), px(from.y));
+        from
+    };
+    [
+        Mark::new(keys[0], Tag::Line, class)
+            .attr("x1", px(from.x))
+            .attr("y1", px(from.y))
+            .attr("x2", px(shaft_end.x))
+            .attr("y2", px(shaft_end.y))
+            .shown(shown),
+        Mark::new(keys[1], Tag::Polygon, class)
+            .attr("points", head.0)
+            .shown(shown),
+    ]
+}
