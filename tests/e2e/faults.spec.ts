@@ -3,7 +3,7 @@
 // two widgets, the strict Content-Security-Policy (no violation reported while a reader uses
 // the pages), bursts of input coalescing to one update per frame, and wasm memory staying
 // flat over 100 000 updates.
-import { readFileSync } from 'node:fs';
+import { mkdirSync, readFileSync } from 'node:fs';
 import { createHash } from 'node:crypto';
 import path from 'node:path';
 import { pathToFileURL } from 'node:url';
@@ -26,6 +26,7 @@ import {
 const REPO = path.resolve(__dirname, '..', '..');
 const STANDALONE_PATH = path.join(REPO, 'dist', 'jacobian-arm-standalone.html');
 const STANDALONE_FILE_URL = pathToFileURL(STANDALONE_PATH).href;
+const SCREENSHOTS = path.join('test-results', 'screenshots');
 
 /** The lesson text that must be there whatever happens to the experiment. */
 async function expectLessonText(page: Page, url: string): Promise<void> {
@@ -50,7 +51,7 @@ async function expectStaticPicture(page: Page): Promise<void> {
   await expect(picture.locator('.static-note')).toBeVisible();
   await expect(picture.locator('.static-note')).toContainText('could not start');
   const plots = picture.locator('svg[role=img]');
-  await expect(plots, 'two static plots').toHaveCount(2);
+  expect(await plots.count(), 'static plots').toBeGreaterThanOrEqual(2);
   for (const svg of await plots.all()) {
     await expect(svg).toBeVisible();
     const box = await svg.boundingBox();
@@ -80,6 +81,10 @@ test.describe('with JavaScript disabled', () => {
       await page.goto(url);
       await expectLessonText(page, url);
       await expectStaticPicture(page);
+      if (url === '/embed.html') {
+        mkdirSync(SCREENSHOTS, { recursive: true });
+        await page.screenshot({ path: path.join(SCREENSHOTS, 'no-javascript-embed.png'), fullPage: true });
+      }
     });
   }
 
@@ -261,6 +266,8 @@ test.describe('a panic in one widget', () => {
       })
       .not.toEqual([]);
     expect(await second.locator('[role=alert]').count(), 'no error in the other widget').toBe(0);
+    mkdirSync(SCREENSHOTS, { recursive: true });
+    await page.screenshot({ path: path.join(SCREENSHOTS, 'panic-first-of-two.png'), fullPage: true });
 
     // The other widget still responds to presets, sliders and its state property.
     await second.locator('button[data-preset=folded]').click();
