@@ -4,6 +4,7 @@
 //! needs nothing but cargo to get going; the tasks install the rest (wasm32 target, Chromium,
 //! npm packages) from package registries themselves.
 
+mod bench;
 mod checks;
 mod dist;
 mod server;
@@ -28,6 +29,9 @@ commands:
                        build, then serve dist/ on http://127.0.0.1:N (default 8000)
   test                 run every check: rustfmt, clippy, native tests, wasm32 build,
                        widget tests in headless Chromium, Playwright end-to-end tests
+  bench [--rounds N]   measure sizes, first render and per-input cost in headless Chromium
+                       against a hand-written JS baseline, and the native view model;
+                       prints the figures and budgets, writes bench-results/ (BENCHMARKS.md)
   help                 show this message
 ";
 
@@ -36,6 +40,7 @@ enum Task {
     Build { release: bool },
     Serve { port: u16, release: bool },
     Test,
+    Bench { rounds: u32 },
     Help,
 }
 
@@ -55,6 +60,7 @@ fn main() -> ExitCode {
         }
         Task::Build { release } => dist::build(BuildOptions { release }).map(|_| ()),
         Task::Serve { port, release } => serve(port, release),
+        Task::Bench { rounds } => bench::run(rounds),
         Task::Test => {
             return if checks::run_all() {
                 ExitCode::SUCCESS
@@ -78,6 +84,7 @@ fn parse(args: &[String]) -> Result<Task, String> {
     };
     let mut release = true;
     let mut port = 8000;
+    let mut rounds = bench::DEFAULT_ROUNDS;
     let mut options = options.iter();
     while let Some(option) = options.next() {
         match (command.as_str(), option.as_str()) {
@@ -89,6 +96,14 @@ fn parse(args: &[String]) -> Result<Task, String> {
                     .parse()
                     .map_err(|_| format!("--port {value}: not a port number"))?;
             }
+            ("bench", "--rounds") => {
+                let value = options.next().ok_or("--rounds needs a number")?;
+                rounds = value
+                    .parse()
+                    .ok()
+                    .filter(|&rounds| rounds > 0)
+                    .ok_or_else(|| format!("--rounds {value}: not a positive whole number"))?;
+            }
             _ => return Err(format!("`{command}` does not take `{option}`")),
         }
     }
@@ -96,6 +111,7 @@ fn parse(args: &[String]) -> Result<Task, String> {
         "build" => Ok(Task::Build { release }),
         "serve" => Ok(Task::Serve { port, release }),
         "test" => Ok(Task::Test),
+        "bench" => Ok(Task::Bench { rounds }),
         "help" | "-h" | "--help" => Ok(Task::Help),
         other => Err(format!("unknown command `{other}`")),
     }
@@ -149,11 +165,17 @@ mod tests {
             })
         );
         assert_eq!(parse_words("test"), Ok(Task::Test));
+        assert_eq!(parse_words("bench"), Ok(Task::Bench { rounds: 5 }));
+        assert_eq!(
+            parse_words("bench --rounds 3"),
+            Ok(Task::Bench { rounds: 3 })
+        );
     }
 
     #[test]
     fn mistakes_are_reported() {
-        assert!(parse_words("bench").is_err());
+        assert!(parse_words("bench --rounds 0").is_err());
+        assert!(parse_words("bench --debug").is_err());
         assert!(parse_words("serve --port").is_err());
         assert!(parse_words("serve --port eighty").is_err());
         assert!(parse_words("test --debug").is_err());

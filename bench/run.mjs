@@ -1,0 +1,442 @@
+// The browser half of `cargo xtask bench`: measures the built site in headless Chromium against
+// the hand-written baseline (bench/baseline/), alternating the two in every round, and prints
+// and writes the figures. Run it through `cargo xtask bench`, which builds dist/, assembles the
+// bench site (dist/ plus baseline/), serves it, runs the native bench and passes its result here.
+//
+//   node bench/run.mjs --base-url http://127.0.0.1:PORT --site DIR [--rounds 5] [--steps 300]
+//                      [--updates 90] [--loads 3] [--native view_ns,analyse_ns]
+//                      [--out bench-results/latest.json] [--md bench-results/latest.md]
+//
+// A round loads ours and the baseline (in alternating order) and on each waits for the first
+// complete render, drags the q1 slider and sets `state` programmatically; then it loads each
+// `--loads` more times for first-render samples, and the lesson page once. Every figure is a
+// median; ratios are ours / baseline from the same run, because the machine is noisy and only
+// ratios measured side by side hold. Budgets are checked by reading these figures, never by a
+// timed test.
+
+import { chromium } from 'playwright-core';
+import { readFileSync, writeFileSync, mkdirSync, statSync } from 'node:fs';
+import { dirname, join } from 'node:path';
+import { gzipSync } from 'node:zlib';
+import os from 'node:os';
+
+const CHROMIUM = '/usr/bin/chromium';
+const LAUNCH_ARGS = [
+  '--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+  '--disable-background-networking', '--disable-component-update', '--disable-sync',
+];
+const VIEWPORT = { width: 1280, height: 720 };
+/** The readouts of the default state, which mark the first complete render. */
+const DEFAULT_READOUTS = { tip: '(1.000, 1.000)', velocity: '(0.000, 0.500)', error: '0.004999' };
+const BUDGETS = {
+  embedGzip: 40_000,
+  wasmGzip: 30_000,
+  firstRenderRatio: 1.0,
+  dragScriptRatio: 1.2,
+  dragTaskRatio: 1.1,
+  nativeUpdateNs: 20_000,
+};
+
+const VARIANTS = {
+  ours: { label: 'ours', path: '/embed.html', host: 'jacobian-arm' },
+  baseline: { label: 'baseline', path: '/baseline/embed.html', host: 'baseline-arm' },
+  lesson: { label: 'lesson', path: '/index.html', host: 'jacobian-arm' },
+};
+/** The Performance domain's cumulative durations we report, in seconds there, ms here. */
+const METRICS = [
+  ['task', 'TaskDuration', 'task'],
+  ['script', 'ScriptDuration', 'script'],
+  ['style', 'RecalcStyleDuration', 'style'],
+  ['layout', 'LayoutDuration', 'layout'],
+  // Main-thread CPU time: unlike the durations above it does not grow while another process
+  // holds the core, so it shows whether a difference is work or the machine.
+  ['cpu', 'ThreadTime', 'main-thread CPU'],
+  // The bench's own frame waits (Runtime.evaluate), included in task above, same for both.
+  ['devtools', 'DevToolsCommandDuration', 'of which DevTools commands'],
+];
+
+function parseArgs(argv) {
+  const options = {
+    baseUrl: 'http://127.0.0.1:8000', site: 'dist', rounds: 5, steps: 300, updates: 90,
+    loads: 3, native: null, out: 'bench-results/latest.json', md: 'bench-results/latest.md',
+  };
+  const names = {
+    '--base-url': 'baseUrl', '--site': 'site', '--rounds': 'rounds', '--steps': 'steps',
+    '--updates': 'updates', '--loads': 'loads', '--native': 'native', '--out': 'out',
+    '--md': 'md',
+  };
+  for (let i = 0; i < argv.length; i += 2) {
+    const name = names[argv[i]];
+    if (!name || argv[i + 1] === undefined) throw new Error(`bad argument ${argv[i]}`);
+    options[name] = argv[i + 1];
+  }
+  for (const key of ['rounds', 'steps', 'updates', 'loads']) {
+    options[key] = Number(options[key]);
+    if (!Number.isInteger(options[key]) || options[key] < (key === 'loads' ? 0 : 1)) throw new Error(`--${key}: not a valid count`);
+  }
+  if (options.native) {
+    const [viewNs, analyseNs] = options.native.split(',').map(Number);
+    options.native = { viewNs, analyseNs };
+  }
+  return options;
+}
+
+const median = (values) => {
+  const sorted = values.filter(Number.isFinite).sort((a, b) => a - b);
+  if (sorted.length === 0) return NaN;
+  const mid = sorted.length >> 1;
+  return sorted.length % 2 ? sorted[mid] : (sorted[mid - 1] + sorted[mid]) / 2;
+};
+
+/**
+ * Runs before any page script: when a `<jacobian-arm>` or `<baseline-arm>` attaches its shadow
+ * root, watches it until the default readouts are there (`readouts`) and its stylesheets have
+ * loaded (`ready`), then records the end of the next rendered frame (`painted`). Times are
+ * performance.now(): milliseconds since navigation start.
+ */
+function firstRenderProbe(expected) {
+  const hosts = new Set(['JACOBIAN-ARM', 'BASELINE-ARM']);
+  const attach = Element.prototype.attachShadow;
+  window.__bench = { readouts: null, ready: null, painted: null };
+  Element.prototype.attachShadow = function attachShadow(init) {
+    const root = attach.call(this, init);
+    if (!hosts.has(this.tagName) || window.__bench.observing) return root;
+    window.__bench.observing = true;
+    const observer = new MutationObserver(() => {
+      const shows = Object.entries(expected).every(
+        ([key, text]) => root.querySelector(`span[data-readout="${key}"]`)?.textContent === text,
+      );
+      if (!shows) return;
+      observer.disconnect();
+      window.__bench.readouts = performance.now();
+      // Complete means styled too: wait for the shadow root's own stylesheets.
+      const pending = [...root.querySelectorAll('link[rel="stylesheet"]')]
+        .filter((link) => !link.sheet)
+        .map((link) => new Promise((resolve) => {
+          link.addEventListener('load', resolve, { once: true });
+          link.addEventListener('error', resolve, { once: true });
+        }));
+      Promise.all(pending).then(() => {
+        window.__bench.ready = performance.now();
+        // A message posted from a frame callback arrives once that frame has been rendered.
+        requestAnimationFrame(() => {
+          const channel = new MessageChannel();
+          channel.port1.onmessage = () => { window.__bench.painted = performance.now(); };
+          channel.port2.postMessage(null);
+        });
+      });
+    });
+    observer.observe(root, { childList: true, subtree: true, characterData: true });
+    return root;
+  };
+}
+
+async function metrics(cdp) {
+  const { metrics: list } = await cdp.send('Performance.getMetrics');
+  const byName = Object.fromEntries(list.map(({ name, value }) => [name, value]));
+  return Object.fromEntries(METRICS.map(([key, name]) => [key, (byName[name] ?? NaN) * 1000]));
+}
+
+const perStep = (before, after, count) =>
+  Object.fromEntries(METRICS.map(([key]) => [key, (after[key] - before[key]) / count]));
+
+const FRAME = 'new Promise((resolve) => requestAnimationFrame(() => resolve()))';
+const nextFrame = (cdp) => cdp.send('Runtime.evaluate', { expression: FRAME, awaitPromise: true });
+const mouse = (cdp, type, x, y, pressed) => cdp.send('Input.dispatchMouseEvent', {
+  type, x, y, button: pressed || type !== 'mouseMoved' ? 'left' : 'none',
+  buttons: pressed ? 1 : 0, clickCount: type === 'mouseMoved' ? 0 : 1,
+});
+
+/** Loads one page in a fresh context and measures what the options ask for. */
+async function measure(browser, options, variant, { interact }) {
+  const context = await browser.newContext({ viewport: VIEWPORT, deviceScaleFactor: 1 });
+  try {
+    const page = await context.newPage();
+    const errors = [];
+    page.on('pageerror', (error) => errors.push(String(error)));
+    page.on('console', (message) => {
+      if (message.type() === 'error') errors.push(message.text());
+    });
+    await page.addInitScript(firstRenderProbe, DEFAULT_READOUTS);
+    const cdp = await context.newCDPSession(page);
+    const requests = new Map();
+    cdp.on('Network.requestWillBeSent', ({ requestId, request }) => {
+      if (!request.url.startsWith('data:')) requests.set(requestId, { url: request.url, done: false });
+    });
+    cdp.on('Network.responseReceived', ({ requestId, response }) => {
+      const entry = requests.get(requestId);
+      if (entry) entry.status = response.status;
+    });
+    cdp.on('Network.loadingFinished', ({ requestId, encodedDataLength }) => {
+      const entry = requests.get(requestId);
+      if (entry) Object.assign(entry, { wire: encodedDataLength, done: true });
+    });
+    cdp.on('Network.loadingFailed', ({ requestId, errorText }) => {
+      const entry = requests.get(requestId);
+      if (entry) Object.assign(entry, { failed: errorText, done: true });
+    });
+    await cdp.send('Network.enable');
+    await cdp.send('Performance.enable');
+
+    await page.goto(options.baseUrl + variant.path, { waitUntil: 'load' });
+    let firstRender;
+    for (const deadline = Date.now() + 30_000; ;) {
+      firstRender = await page.evaluate(() => ({ ...window.__bench }));
+      if (firstRender.painted !== null) break;
+      if (Date.now() > deadline) {
+        throw new Error(`${variant.path}: the default readouts never appeared in <${variant.host}>'s shadow root${errors.length ? `; page errors: ${errors.join(' | ')}` : ''}`);
+      }
+      await page.waitForTimeout(50);
+    }
+    for (let wait = 0; [...requests.values()].some((r) => !r.done) && wait < 50; wait += 1) {
+      await page.waitForTimeout(100);
+    }
+    const files = [...requests.values()].map((r) => ({
+      path: new URL(r.url).pathname, status: r.status, wire: r.wire, failed: r.failed,
+    }));
+    const bad = files.filter((f) => f.failed || f.status !== 200);
+    if (bad.length) throw new Error(`${variant.path}: requests failed: ${JSON.stringify(bad)}`);
+    const result = { firstRender, files };
+    if (!interact) return result;
+
+    // Let the page settle (fonts, the resize observer, the first announcement timer).
+    await page.waitForTimeout(800);
+    const host = page.locator(variant.host);
+    await host.evaluate((element) => {
+      window.__inputs = 0;
+      element.addEventListener('input', () => { window.__inputs += 1; });
+    });
+
+    // Drag the q1 slider from the left end of its track to the right end, one step a frame.
+    const box = await page.locator('#slider-q1').boundingBox();
+    const y = box.y + box.height / 2;
+    const [left, right] = [box.x + 1, box.x + box.width - 1];
+    await mouse(cdp, 'mouseMoved', left, y, false);
+    await nextFrame(cdp);
+    await nextFrame(cdp);
+    const dragBefore = await metrics(cdp);
+    await mouse(cdp, 'mousePressed', left, y, true);
+    await nextFrame(cdp);
+    for (let step = 1; step <= options.steps; step += 1) {
+      await mouse(cdp, 'mouseMoved', left + ((right - left) * step) / options.steps, y, true);
+      await nextFrame(cdp);
+    }
+    await mouse(cdp, 'mouseReleased', right, y, true);
+    await nextFrame(cdp);
+    await nextFrame(cdp);
+    const dragAfter = await metrics(cdp);
+    result.drag = perStep(dragBefore, dragAfter, options.steps);
+    result.dragInputs = await page.evaluate(() => window.__inputs);
+    result.dragEnd = await markup(page, variant.host);
+
+    // Programmatic updates: `element.state = { q1 }`, one a frame, from −180° to 180°.
+    await page.waitForTimeout(800);
+    const updateBefore = await metrics(cdp);
+    await host.evaluate(async (element, count) => {
+      const frame = () => new Promise((resolve) => requestAnimationFrame(() => resolve()));
+      element.state = { q1: -180 };
+      await frame();
+      for (let i = 1; i <= count; i += 1) {
+        element.state = { q1: -180 + (360 * i) / count };
+        await frame();
+      }
+      await frame();
+    }, options.updates);
+    const updateAfter = await metrics(cdp);
+    result.update = perStep(updateBefore, updateAfter, options.updates + 1);
+    result.updateEnd = await markup(page, variant.host);
+    if (errors.length) result.errors = errors;
+    return result;
+  } finally {
+    await context.close();
+  }
+}
+
+/**
+ * The shadow root's content in a canonical form: elements with their attributes sorted, text,
+ * and no stylesheet links (their URLs differ). Attribute order is how the markup was written,
+ * not work done per input, so it is left out of the comparison.
+ */
+const markup = (page, host) => page.locator(host).evaluate((element) => {
+  const write = (node) => {
+    if (node.nodeType === Node.TEXT_NODE) return JSON.stringify(node.data);
+    if (node.nodeType !== Node.ELEMENT_NODE || node.localName === 'link') return '';
+    const attributes = [...node.attributes].map((a) => `${a.name}=${JSON.stringify(a.value)}`).sort();
+    return `<${[node.localName, ...attributes].join(' ')}>${[...node.childNodes].map(write).join('')}</>`;
+  };
+  return [...element.shadowRoot.childNodes].map(write).join('');
+});
+
+function fileSizes(site, path) {
+  const file = join(site, path.endsWith('/') ? `${path}index.html` : path);
+  const bytes = readFileSync(file);
+  return { raw: statSync(file).size, gzip: gzipSync(bytes, { level: 9 }).length };
+}
+
+function kind(path) {
+  if (path.endsWith('.wasm')) return 'wasm';
+  if (path.endsWith('.html')) return 'HTML';
+  if (path.endsWith('.css')) return 'CSS';
+  if (path.startsWith('/pkg/')) return 'JS glue';
+  if (path.endsWith('.js')) return 'JS';
+  return 'other';
+}
+
+function transferTable(site, loads) {
+  // Files are the same in every round; wire bytes (headers included) are medians.
+  const paths = [...new Set(loads.flatMap((load) => load.files.map((f) => f.path)))];
+  const files = paths.map((path) => ({
+    path, kind: kind(path), ...fileSizes(site, path),
+    wire: median(loads.map((load) => load.files.find((f) => f.path === path)?.wire)),
+  }));
+  const total = (key) => files.reduce((sum, f) => sum + f[key], 0);
+  return { files, total: { raw: total('raw'), gzip: total('gzip'), wire: total('wire') } };
+}
+
+const fmt = (value, digits = 3) => (Number.isFinite(value) ? value.toFixed(digits) : '–');
+
+function table(headers, rows) {
+  const widths = headers.map((h, i) => Math.max(h.length, ...rows.map((r) => String(r[i]).length)));
+  const line = (cells) => `| ${cells.map((c, i) => (i === 0 ? String(c).padEnd(widths[i]) : String(c).padStart(widths[i]))).join(' | ')} |`;
+  return [line(headers), `|${widths.map((w, i) => (i === 0 ? `:${'-'.repeat(w + 1)}` : `${'-'.repeat(w + 1)}:`)).join('|')}|`, ...rows.map(line)].join('\n');
+}
+
+async function main() {
+  const options = parseArgs(process.argv.slice(2));
+  const started = Date.now();
+  const browser = await chromium.launch({ executablePath: CHROMIUM, args: LAUNCH_ARGS });
+  const chromiumVersion = browser.version();
+  const runs = { ours: [], baseline: [], lesson: [] };
+  // First-render samples: the interactive loads and `--loads` more of each per round.
+  const loads = { ours: [], baseline: [], lesson: [] };
+  try {
+    // One untimed load of each page, so that no variant pays for a cold disk cache.
+    for (const variant of Object.values(VARIANTS)) await measure(browser, options, variant, { interact: false });
+    for (let round = 0; round < options.rounds; round += 1) {
+      // Alternate which goes first, so neither always runs on a warmer or busier machine.
+      const order = round % 2 === 0 ? ['ours', 'baseline'] : ['baseline', 'ours'];
+      for (const name of order) {
+        runs[name].push(await measure(browser, options, VARIANTS[name], { interact: true }));
+        loads[name].push(runs[name].at(-1).firstRender);
+      }
+      for (let load = 0; load < options.loads; load += 1) {
+        for (const name of order) {
+          loads[name].push((await measure(browser, options, VARIANTS[name], { interact: false })).firstRender);
+        }
+      }
+      runs.lesson.push(await measure(browser, options, VARIANTS.lesson, { interact: false }));
+      loads.lesson.push(runs.lesson.at(-1).firstRender);
+      const [o, b] = [runs.ours.at(-1), runs.baseline.at(-1)];
+      console.log(`    round ${round + 1}/${options.rounds}: first render ${fmt(o.firstRender.painted, 1)} / ${fmt(b.firstRender.painted, 1)} ms, `
+        + `drag task ${fmt(o.drag.task)} / ${fmt(b.drag.task)} ms per step (ours / baseline)`);
+    }
+  } finally {
+    await browser.close();
+  }
+
+  // Same DOM work: after the same drag and the same updates, both shadow roots must hold the
+  // same markup, or the comparison is not like for like.
+  const sameMarkup = runs.ours.every((o, i) => o.dragEnd === runs.baseline[i].dragEnd && o.updateEnd === runs.baseline[i].updateEnd);
+  let markupDifference = null;
+  if (!sameMarkup) {
+    const pair = runs.ours.map((o, i) => [o.dragEnd, runs.baseline[i].dragEnd]).find(([a, b]) => a !== b)
+      ?? runs.ours.map((o, i) => [o.updateEnd, runs.baseline[i].updateEnd]).find(([a, b]) => a !== b);
+    let at = 0;
+    while (pair[0][at] === pair[1][at]) at += 1;
+    const around = (text) => text.slice(Math.max(0, at - 160), at + 160);
+    markupDifference = { ours: around(pair[0]), baseline: around(pair[1]) };
+  }
+  const errors = [...runs.ours, ...runs.baseline].flatMap((r) => r.errors ?? []);
+
+  // A figure: medians of ours and the baseline, their ratio, and the range of the ratios of
+  // samples taken side by side (same round, same position), to show how much the machine moved.
+  const figure = (samples, label, unit, pick, { digits = 3 } = {}) => {
+    const ours = samples.ours.map(pick);
+    const base = samples.baseline?.map(pick);
+    const paired = base ? ours.map((value, i) => value / base[i]).filter(Number.isFinite) : [];
+    return {
+      label, unit, digits, ours: { median: median(ours), samples: ours },
+      baseline: base ? { median: median(base), samples: base } : null,
+      ratio: base ? median(ours) / median(base) : NaN,
+      pairedRatios: paired.length ? { min: Math.min(...paired), max: Math.max(...paired) } : null,
+    };
+  };
+  const embedRuns = { ours: runs.ours, baseline: runs.baseline };
+  const figures = {
+    firstRenderDom: figure(loads, 'embed: default readouts in the DOM', 'ms', (r) => r.readouts, { digits: 1 }),
+    firstRender: figure(loads, 'embed: first complete render (styled, frame painted)', 'ms', (r) => r.painted, { digits: 1 }),
+    lessonFirstRender: figure({ ours: loads.lesson }, 'lesson page: first complete render', 'ms', (r) => r.painted, { digits: 1 }),
+    ...Object.fromEntries(METRICS.map(([key, , label]) => [`drag_${key}`, figure(embedRuns, `drag q₁, per step: ${label}`, 'ms', (r) => r.drag[key])])),
+    ...Object.fromEntries(METRICS.map(([key, , label]) => [`update_${key}`, figure(embedRuns, `programmatic update (state = {q1}), each: ${label}`, 'ms', (r) => r.update[key])])),
+    dragInputs: figure(embedRuns, `input events during the ${options.steps}-step drag`, '', (r) => r.dragInputs, { digits: 0 }),
+  };
+
+  const transfer = {
+    ours: transferTable(options.site, runs.ours),
+    baseline: transferTable(options.site, runs.baseline),
+    lesson: transferTable(options.site, runs.lesson),
+  };
+  const wasm = transfer.ours.files.find((f) => f.kind === 'wasm');
+  const native = options.native;
+  const check = (label, value, limit, text) => ({ label, value, limit, met: Number.isFinite(value) && value <= limit, text });
+  const budgets = [
+    check('embed page, gzip total', transfer.ours.total.gzip, BUDGETS.embedGzip, `${transfer.ours.total.gzip} B ≤ 40 KB (40 000 B)`),
+    check('wasm, gzip', wasm?.gzip ?? NaN, BUDGETS.wasmGzip, `${wasm?.gzip} B ≤ 30 KB (30 000 B)`),
+    check('first complete render vs baseline', figures.firstRender.ratio, BUDGETS.firstRenderRatio, `${fmt(figures.firstRender.ratio, 2)}× ≤ 1.00×`),
+    check('drag, script per input vs baseline', figures.drag_script.ratio, BUDGETS.dragScriptRatio, `${fmt(figures.drag_script.ratio, 2)}× ≤ 1.20×`),
+    check('drag, task per input vs baseline', figures.drag_task.ratio, BUDGETS.dragTaskRatio, `${fmt(figures.drag_task.ratio, 2)}× ≤ 1.10×`),
+    check('one view-model update, native', native?.viewNs ?? NaN, BUDGETS.nativeUpdateNs, native ? `${fmt(native.viewNs / 1000, 2)} µs ≤ 20 µs` : 'not measured'),
+  ];
+
+  const sections = [];
+  const sizeRows = (t) => [
+    ...t.files.map((f) => [`${f.path} (${f.kind})`, f.raw, f.gzip, f.wire]),
+    ['total', t.total.raw, t.total.gzip, t.total.wire],
+  ];
+  sections.push('### Bytes transferred\n\nraw and gzip -9 per file as served; wire = bytes Chromium received (headers included, the test server does not compress).\n');
+  sections.push(`**embed page (ours)**\n\n${table(['file', 'raw B', 'gzip B', 'wire B'], sizeRows(transfer.ours))}\n`);
+  sections.push(`**embed page (baseline)**\n\n${table(['file', 'raw B', 'gzip B', 'wire B'], sizeRows(transfer.baseline))}\n`);
+  sections.push(`**lesson page (ours)**\n\n${table(['file', 'raw B', 'gzip B', 'wire B'], sizeRows(transfer.lesson))}\n`);
+  sections.push(`embed page gzip total, ours / baseline: ${fmt(transfer.ours.total.gzip / transfer.baseline.total.gzip, 2)}×\n`);
+  const timeRows = Object.values(figures).map((f) => [
+    f.unit ? `${f.label} (${f.unit})` : f.label, fmt(f.ours.median, f.digits),
+    f.baseline ? fmt(f.baseline.median, f.digits) : '–', f.baseline ? `${fmt(f.ratio, 2)}×` : '–',
+    f.pairedRatios ? `${fmt(f.pairedRatios.min, 2)}–${fmt(f.pairedRatios.max, 2)}` : '–',
+  ]);
+  sections.push(`### Time (medians; first render over ${loads.ours.length} loads of each page, the rest over ${options.rounds} rounds)\n\n`
+    + 'ratio = median of ours / median of the baseline; side-by-side ratios = the smallest and largest ratio of two samples taken in the same round.\n\n'
+    + `${table(['figure', 'ours', 'baseline', 'ratio', 'side-by-side ratios'], timeRows)}\n`);
+  if (native) {
+    sections.push(`### Native view model (cargo bench -p experiment --bench update)\n\n${table(['figure', 'ns'], [
+      ['experiment::view, one update', fmt(native.viewNs, 0)],
+      ['experiment::analyse only (the maths, no text)', fmt(native.analyseNs, 0)],
+      ['ratio view / analyse', `${fmt(native.viewNs / native.analyseNs, 1)}×`],
+    ])}\n`);
+  }
+  sections.push(`### Budgets\n\n${budgets.map((b) => `- ${b.met ? 'met' : '**NOT MET**'}: ${b.label}: ${b.text}`).join('\n')}\n`);
+  sections.push(`Same shadow-root markup as the baseline after the drag and after the updates, every round: ${sameMarkup ? 'yes' : '**NO: the comparison is not like for like**'}.`
+    + `${markupDifference ? `\n\nFirst difference (canonical markup; update bench/baseline/baseline.js to build and update the same DOM as the widget):\n\n    ours:     ${markupDifference.ours}\n    baseline: ${markupDifference.baseline}` : ''}`
+    + `${errors.length ? `\n\nPage errors: ${errors.join(' | ')}` : ''}\n`);
+  const header = `Chromium ${chromiumVersion}, ${os.cpus().length} × ${os.cpus()[0]?.model ?? 'CPU'}, Node ${process.version}; `
+    + `${options.rounds} rounds, ${options.steps}-step drag, ${options.updates} updates, viewport ${VIEWPORT.width}×${VIEWPORT.height}; `
+    + `${new Date().toISOString()}; ${((Date.now() - started) / 1000).toFixed(0)} s.`;
+  const report = `${header}\n\n${sections.join('\n')}`;
+  console.log(`\n${report}`);
+
+  mkdirSync(dirname(options.out), { recursive: true });
+  writeFileSync(options.out, `${JSON.stringify({
+    date: new Date().toISOString(), chromium: chromiumVersion, node: process.version,
+    cpus: os.cpus().length, cpuModel: os.cpus()[0]?.model, viewport: VIEWPORT,
+    config: { rounds: options.rounds, steps: options.steps, updates: options.updates, loads: options.loads },
+    transfer, figures, native, budgets, sameMarkup, markupDifference, errors,
+  }, null, 2)}\n`);
+  mkdirSync(dirname(options.md), { recursive: true });
+  writeFileSync(options.md, `# Latest bench results\n\nWritten by \`cargo xtask bench\`; see BENCHMARKS.md.\n\n${report}`);
+  console.log(`\n    wrote ${options.out} and ${options.md}`);
+  if (!sameMarkup) process.exitCode = 1;
+}
+
+main().catch((error) => {
+  console.error(`bench: ${error.stack ?? error}`);
+  process.exit(1);
+});

@@ -1,0 +1,200 @@
+//! `cargo xtask bench`: measures the built site against a hand-written JavaScript baseline in
+//! headless Chromium, and the view model natively, then prints the figures with every budget
+//! marked met or not met and writes them to `bench-results/`.
+//!
+//! Steps: set up like `test` does (Chromium, npm packages), build `dist/` in release, assemble a
+//! bench site in `target/bench-site/` (a copy of `dist/` plus `bench/baseline/` as `baseline/`,
+//! so the baseline is served by the same server with the same CSP and never ships), run the
+//! native bench (`crates/experiment/benches/update.rs`), serve the bench site on a loopback
+//! port and run the Node driver `bench/run.mjs`, which alternates ours and the baseline for
+//! several rounds and reports medians and ratios. BENCHMARKS.md explains every figure.
+//!
+//! A budget that is not met is reported, not failed: the machine is noisy and figures are read,
+//! never asserted by a timed test. The task fails only when something could not be measured.
+
+use std::net::TcpListener;
+use std::path::Path;
+use std::process::{Command, Stdio};
+
+use crate::dist::{self, BuildOptions};
+use crate::server;
+use crate::setup;
+use crate::util::{self, Error, OrFail, Result, header, repo_root, target_dir};
+
+/// Rounds when `--rounds` is not given: enough for a stable median, a few minutes on two cores.
+pub(crate) const DEFAULT_ROUNDS: u32 = 5;
+
+/// Runs the whole bench.
+pub(crate) fn run(rounds: u32) -> Result<()> {
+    let root = repo_root();
+    header("checking Chromium, Node and the npm packages");
+    setup::ensure_chromium()?;
+    setup::ensure_node_modules()?;
+    if util::probe("node", &["--version"]).is_none() {
+        return Err(Error::new(
+            "node is not installed",
+            "install Node.js 20 or newer; the browser half of the bench is bench/run.mjs",
+        ));
+    }
+
+    let dist = dist::build(BuildOptions { release: true })?;
+
+    header("assembling the bench site (dist/ and bench/baseline/)");
+    let site = target_dir().join("bench-site");
+    assemble(&dist, &root.join("bench/baseline"), &site)?;
+    println!("    wrote {}", site.display());
+
+    header("native view-model bench (cargo bench -p experiment --bench update)");
+    let (view_ns, analyse_ns) = native_bench()?;
+
+    let listener = TcpListener::bind("127.0.0.1:0").or_fail(
+        || "binding a loopback port for the bench server".into(),
+        "check that the loopback interface is up",
+    )?;
+    let address = listener
+        .local_addr()
+        .or_fail(|| "reading the bench server's address".into(), "rerun")?;
+    let served = site.clone();
+    // The server lives until the xtask exits, which is right after the driver.
+    std::thread::spawn(move || server::serve_dir(&served, listener));
+    let base_url = format!("http://{address}");
+
+    header(&format!(
+        "measuring in headless Chromium at {base_url}: ours and the baseline, {rounds} rounds"
+    ));
+    let results = root.join("bench-results");
+    util::run(
+        Command::new("node")
+            .arg(root.join("bench/run.mjs"))
+            .arg("--base-url")
+            .arg(&base_url)
+            .arg("--site")
+            .arg(&site)
+            .arg("--rounds")
+            .arg(rounds.to_string())
+            .arg("--native")
+            .arg(format!("{view_ns},{analyse_ns}"))
+            .arg("--out")
+            .arg(results.join("latest.json"))
+            .arg("--md")
+            .arg(results.join("latest.md"))
+            .current_dir(&root),
+        "read the driver's error above; to iterate on it, serve target/bench-site yourself and run \
+         `node bench/run.mjs --base-url URL --site target/bench-site --rounds 1`",
+    )
+}
+
+/// A fresh copy of `dist/` with the baseline page in `baseline/`.
+fn assemble(dist: &Path, baseline: &Path, site: &Path) -> Result<()> {
+    let fix = "check the permissions of target/ and that bench/baseline/ exists";
+    if site.exists() {
+        std::fs::remove_dir_all(site)
+            .or_fail(|| format!("removing old {}", site.display()), fix)?;
+    }
+    for (from, into) in [
+        (dist, site.to_path_buf()),
+        (baseline, site.join("baseline")),
+    ] {
+        for source in dist::walk(from)? {
+            let relative = source.strip_prefix(from).unwrap_or(&source);
+            let destination = into.join(relative);
+            if let Some(parent) = destination.parent() {
+                std::fs::create_dir_all(parent)
+                    .or_fail(|| format!("creating {}", parent.display()), fix)?;
+            }
+            std::fs::copy(&source, &destination)
+                .or_fail(|| format!("copying {}", source.display()), fix)?;
+        }
+    }
+    Ok(())
+}
+
+/// Runs the native bench, echoes its report and returns (view, analyse) in ns per update.
+fn native_bench() -> Result<(f64, f64)> {
+    let fix = "run `cargo bench -p experiment --bench update` and fix what it reports";
+    let mut command = util::cargo();
+    command
+        .args(["bench", "-p", "experiment", "--bench", "update"])
+        .stderr(Stdio::inherit());
+    println!("    $ {}", util::display_command(&command));
+    let output = command
+        .output()
+        .or_fail(|| "running the native bench".into(), fix)?;
+    let stdout = String::from_utf8_lossy(&output.stdout);
+    for line in stdout.lines() {
+        println!("    {line}");
+    }
+    if !output.status.success() {
+        return Err(Error::new(
+            format!("the native bench failed ({})", output.status),
+            fix,
+        ));
+    }
+    stdout.lines().rev().find_map(parse_native).ok_or_else(|| {
+        Error::new(
+            "the native bench printed no `bench-native view_ns=… analyse_ns=…` line",
+            "keep that last line in crates/experiment/benches/update.rs; xtask reads it",
+        )
+    })
+}
+
+/// Reads `bench-native view_ns=5123.4 analyse_ns=98.1`.
+fn parse_native(line: &str) -> Option<(f64, f64)> {
+    let rest = line.trim().strip_prefix("bench-native ")?;
+    let mut view = None;
+    let mut analyse = None;
+    for field in rest.split_whitespace() {
+        let (key, value) = field.split_once('=')?;
+        let value: f64 = value.parse().ok().filter(|value: &f64| value.is_finite())?;
+        match key {
+            "view_ns" => view = Some(value),
+            "analyse_ns" => analyse = Some(value),
+            _ => {}
+        }
+    }
+    view.zip(analyse)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn native_line_is_read() {
+        assert_eq!(
+            parse_native("bench-native view_ns=5123.4 analyse_ns=98.1"),
+            Some((5123.4, 98.1))
+        );
+        assert_eq!(
+            parse_native("  bench-native analyse_ns=2 view_ns=30 extra=1\n"),
+            Some((30.0, 2.0))
+        );
+        assert_eq!(parse_native("bench-native view_ns=5"), None);
+        assert_eq!(parse_native("bench-native view_ns=NaN analyse_ns=1"), None);
+        assert_eq!(parse_native("experiment::view, one update: 5 ns"), None);
+    }
+
+    #[test]
+    fn the_site_is_dist_plus_the_baseline() {
+        let scratch = std::env::temp_dir().join(format!("xtask-bench-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&scratch);
+        let (dist, baseline, site) = (
+            scratch.join("dist"),
+            scratch.join("baseline"),
+            scratch.join("site"),
+        );
+        std::fs::create_dir_all(dist.join("pkg")).unwrap();
+        std::fs::create_dir_all(&baseline).unwrap();
+        std::fs::write(dist.join("embed.html"), "ours").unwrap();
+        std::fs::write(dist.join("pkg/m.wasm"), "wasm").unwrap();
+        std::fs::write(baseline.join("embed.html"), "baseline").unwrap();
+        std::fs::create_dir_all(site.join("stale")).unwrap();
+        assemble(&dist, &baseline, &site).unwrap();
+        let read = |path: &str| std::fs::read_to_string(site.join(path)).unwrap();
+        assert_eq!(read("embed.html"), "ours");
+        assert_eq!(read("pkg/m.wasm"), "wasm");
+        assert_eq!(read("baseline/embed.html"), "baseline");
+        assert!(!site.join("stale").exists());
+        std::fs::remove_dir_all(&scratch).unwrap();
+    }
+}
