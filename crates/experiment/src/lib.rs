@@ -32,7 +32,8 @@ pub use controls::{
 };
 pub use manipulation::{Interaction, Interactions, Manipulation, SETTINGS, SettingId, SettingSpec};
 pub use manipulation_view::{
-    HANDLES, MANIPULATION_READOUTS, ManipulationAnalysis, ManipulationScene, manipulation_scene,
+    HANDLES, HandleView, MANIPULATION_READOUTS, ManipulationAnalysis, ManipulationScene,
+    manipulation_scene,
 };
 pub use options::{Overlay, Overlays, ViewOptions, motion_time_text};
 pub use plot::{PLOTS, PlotScene, PlotSpec};
@@ -87,13 +88,6 @@ pub fn view_with(
         status: status_sentence(&analysis),
         announcement: announcement(&analysis),
         plots: PLOTS.iter().map(|spec| (spec.scene)(&analysis)).collect(),
-        manipulation: manipulation_scene(
-            &analysis.manipulation,
-            &analysis.controls,
-            analysis.tip,
-            analysis.elbow,
-            analysis.velocity,
-            analysis.singularity.rank(),
-        ),
+        manipulation: manipulation_scene(&analysis),
     })
 }

@@ -50,17 +50,12 @@ impl Interaction {
     }
 }
 
-/// Which interactions are on. By default only dragging the arm is: the other
-/// three add panels, marks and readouts that a course author opts into.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// Which interactions are on. By default none is: an embed that does not ask
+/// for them keeps the five-control experiment exactly as it was, tab stops
+/// included; the lesson page lists all four.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub struct Interactions {
     on: [bool; 4],
-}
-
-impl Default for Interactions {
-    fn default() -> Interactions {
-        Interactions::NONE.with(Interaction::DragArm, true)
-    }
 }
 
 impl Interactions {
@@ -767,8 +762,7 @@ mod tests {
         assert!(!list.contains(Interaction::DragArm));
         assert_eq!(Interactions::from_list("all"), Interactions::ALL);
         assert_eq!(Interactions::from_list("none"), Interactions::NONE);
-        assert!(Interactions::default().contains(Interaction::DragArm));
-        assert!(!Interactions::default().contains(Interaction::Gradient));
+        assert_eq!(Interactions::default(), Interactions::NONE);
     }
 
     #[test]

@@ -7,10 +7,12 @@ use kinematics::{
     Angles, DVec2, ElbowBranch, InputError, JointRates, LossGradient, Reach, loss_gradient,
 };
 
+use crate::analysis::Analysis;
 use crate::controls::{ControlId, Controls};
 use crate::manipulation::{
     DESCENT_STEP, Hold, Interaction, Manipulation, Resolved, SettingId, resolve,
 };
+use crate::plot::manipulation::handle_positions;
 use crate::readouts::Readout;
 
 /// The numbers of the interactions for one state.
@@ -71,13 +73,29 @@ pub const MANIPULATION_READOUTS: [(&str, Interaction); 15] = [
     ("folded-tip", Interaction::LinkLengths),
 ];
 
-/// The handles, by the key of their mark, and the plot that draws each.
+/// The handles a reader drags: a key, the plot it sits over, and the
+/// interaction that shows it.
 pub const HANDLES: [(&str, &str, Interaction); 4] = [
-    ("target-handle", "arm", Interaction::Gradient),
-    ("elbow-handle", "arm", Interaction::DragArm),
-    ("tip-handle", "arm", Interaction::DragArm),
-    ("velocity-handle", "velocity", Interaction::RequestVelocity),
+    ("target", "arm", Interaction::Gradient),
+    ("elbow", "arm", Interaction::DragArm),
+    ("tip", "arm", Interaction::DragArm),
+    ("velocity", "velocity", Interaction::RequestVelocity),
 ];
+
+/// Where one handle sits over its plot and what it is called.
+#[derive(Clone, Debug, PartialEq)]
+pub struct HandleView {
+    /// The key of [`HANDLES`].
+    pub key: &'static str,
+    /// The distance from the plot's left edge, as a CSS percentage ("63.250%").
+    pub left: String,
+    /// The distance from the plot's top edge, as a CSS percentage.
+    pub top: String,
+    /// The accessible name, with the live position.
+    pub label: String,
+    /// False when its interaction is off.
+    pub shown: bool,
+}
 
 /// Everything the interactions' panels show for one state.
 #[derive(Clone, Debug, PartialEq)]
@@ -89,19 +107,16 @@ pub struct ManipulationScene {
     pub notes: [String; 4],
     /// True when the request's rates had to be scaled to fit the sliders.
     pub rates_scaled: bool,
-    /// The accessible name of each handle, in [`HANDLES`] order.
-    pub handle_labels: [String; 4],
+    /// Each handle, in [`HANDLES`] order.
+    pub handles: Vec<HandleView>,
 }
 
 /// The interactions' readouts, notes and handle labels.
-pub fn manipulation_scene(
-    analysis: &ManipulationAnalysis,
-    controls: &Controls,
-    tip: DVec2,
-    elbow: DVec2,
-    velocity: DVec2,
-    rank: u8,
-) -> ManipulationScene {
+pub fn manipulation_scene(full: &Analysis) -> ManipulationScene {
+    let analysis = &full.manipulation;
+    let controls = &full.controls;
+    let (tip, elbow, velocity) = (full.tip, full.elbow, full.velocity);
+    let rank = full.singularity.rank();
     let readout = |key, label, value, unit| Readout {
         key,
         label,
@@ -295,7 +310,7 @@ pub fn manipulation_scene(
         )
     };
 
-    let handle_labels = [
+    let labels = [
         format!("Loss target at {} m", pair(state.target(), 3)),
         format!(
             "Elbow at {} m, shoulder angle {}°",
@@ -315,6 +330,24 @@ pub fn manipulation_scene(
         readouts,
         notes: [drag_note, request_note, gradient_note, lengths_note],
         rates_scaled: request.is_some_and(|(_, resolved)| resolved.scale < 1.0),
-        handle_labels,
+        handles: HANDLES
+            .iter()
+            .zip(labels)
+            .zip(handle_positions(full))
+            .map(|((&(key, _, _), label), (at, shown))| HandleView {
+                key,
+                left: percent(at.x),
+                top: percent(at.y),
+                label,
+                shown,
+            })
+            .collect(),
     }
+}
+
+/// A fraction as a CSS percentage with three decimals, "63.250%".
+fn percent(fraction: f64) -> String {
+    let mut text = fixed(fraction * 100.0, 3);
+    text.push('%');
+    text
 }

@@ -47,6 +47,15 @@ fn mark<'a>(scene: &'a Scene, plot: &str, key: &str) -> &'a Mark {
         .unwrap_or_else(|| panic!("no mark {key}"))
 }
 
+fn handle<'a>(scene: &'a Scene, key: &str) -> &'a experiment::HandleView {
+    scene
+        .manipulation
+        .handles
+        .iter()
+        .find(|handle| handle.key == key)
+        .unwrap_or_else(|| panic!("no handle {key}"))
+}
+
 fn attr(mark: &Mark, name: &str) -> f64 {
     let text = &mark.attrs.iter().find(|(n, _)| *n == name).unwrap().1;
     text.parse().unwrap()
@@ -77,13 +86,22 @@ fn dragging_the_tip_puts_it_under_the_pointer() {
     assert!(q1 < 0.0, "the shoulder turns below the axis: {q1}");
     assert_eq!(scene.readout("rank"), Some("2 of 2"));
     assert!(scene.manipulation.notes[0].starts_with("Drag the tip"));
-    // The tip mark is drawn where the plot's frame puts the point.
+    // The tip mark, and the handle laid over it, are where the plot's frame puts the point.
     let analysis = experiment::analyse_with(&moved.controls, &options(moved.manipulation)).unwrap();
     let at = plot::arm::frame(&analysis).to_px(DVec2::new(1.23, 0.87));
-    let handle = mark(&scene, "arm", "tip-handle");
-    assert!((attr(handle, "cx") - at.x).abs() < 0.01);
-    assert!((attr(handle, "cy") - at.y).abs() < 0.01);
-    assert!(handle.visible);
+    let tip = mark(&scene, "arm", "tip");
+    assert!((attr(tip, "cx") - at.x).abs() < 0.01);
+    assert!((attr(tip, "cy") - at.y).abs() < 0.01);
+    let handle = handle(&scene, "tip");
+    assert_eq!(handle.left, format!("{:.3}%", at.x / 3.2));
+    assert_eq!(handle.top, format!("{:.3}%", at.y / 3.2));
+    assert!(
+        handle.label.starts_with("Arm tip at (1.230, 0.870) m"),
+        "{}",
+        handle.label
+    );
+    assert!(!handle.shown, "dragging is off by default");
+    assert!(scene_of(&moved.controls, &all()).manipulation.handles[2].shown);
 }
 
 #[test]
@@ -357,7 +375,7 @@ fn the_gradient_view_shows_the_lessons_figures() {
         "points down in SVG terms"
     );
     assert!(mark(&scene, "arm", "target").visible);
-    assert!(mark(&scene, "arm", "target-handle").visible);
+    assert!(handle(&scene, "target").shown);
 }
 
 #[test]
@@ -459,28 +477,38 @@ fn lengths_are_clamped_with_a_notice_and_ignored_while_their_panel_is_off() {
 
 #[test]
 fn switched_off_interactions_draw_nothing() {
-    let none = Manipulation::with_interactions(Interactions::NONE);
-    let scene = scene_of(&Controls::default(), &none);
+    // By default no interaction is on, so an embed that does not ask for them
+    // looks and tabs exactly as before.
+    assert_eq!(Interactions::default(), Interactions::NONE);
+    let scene = scene_of(&Controls::default(), &Manipulation::default());
     for (key, plot) in [
-        ("tip-handle", "arm"),
-        ("elbow-handle", "arm"),
-        ("target-handle", "arm"),
         ("target", "arm"),
+        ("target-cross", "arm"),
         ("gradient-shaft", "arm"),
-        ("velocity-handle", "velocity"),
+        ("reach-inner", "arm"),
         ("request-shaft", "velocity"),
+        ("shortfall", "velocity"),
     ] {
         assert!(!mark(&scene, plot, key).visible, "{key}");
     }
-    // By default only dragging the arm is on.
-    let default = scene_of_default();
-    assert!(mark(&default, "arm", "tip-handle").visible);
-    assert!(!mark(&default, "arm", "target").visible);
+    assert!(
+        scene
+            .manipulation
+            .handles
+            .iter()
+            .all(|handle| !handle.shown)
+    );
+    let only_drag = Manipulation::with_interactions(Interactions::from_list("drag-arm"));
+    let scene = scene_of(&Controls::default(), &only_drag);
+    let shown: Vec<&str> = scene
+        .manipulation
+        .handles
+        .iter()
+        .filter(|handle| handle.shown)
+        .map(|handle| handle.key)
+        .collect();
+    assert_eq!(shown, ["elbow", "tip"]);
     assert!(!Interactions::default().contains(Interaction::Gradient));
-}
-
-fn scene_of_default() -> Scene {
-    experiment::view(&Controls::default()).unwrap()
 }
 
 #[test]

@@ -1,22 +1,21 @@
 //! The marks the interactions add to the arm and velocity plots: the inner
 //! reach circle of unequal links, the loss target and its gradient arrow at
-//! the tip, the requested velocity, and the handles a reader drags.
+//! the tip, and the requested velocity; and where the handles a reader drags
+//! sit over each plot.
 //!
-//! Handles are transparent circles drawn last, so they sit on top for the
-//! pointer; they are hidden (and so not focusable) when their interaction is off.
+//! The handles are not marks: the widget lays buttons over the picture, so
+//! the plot stays an image for assistive technology and each handle is a real,
+//! focusable control.
 
 use kinematics::DVec2;
 use kinematics::format::pair;
 
 use super::axes::Frame;
 use super::path::{PointList, arrow_head};
-use super::{Mark, Tag, px};
+use super::{Mark, SIZE, Tag, px};
 use crate::analysis::Analysis;
 use crate::manipulation::Interaction;
 
-/// The radius of a handle's hit area, in user units (about 26 px across at
-/// the usual size, comfortable for a finger).
-pub const HANDLE_RADIUS: f64 = 13.0;
 /// Half the arms of the target's cross, in user units.
 const TARGET_HALF: f64 = 8.0;
 
@@ -44,10 +43,8 @@ pub(crate) fn arm_marks(analysis: &Analysis, frame: &Frame) -> Vec<Mark> {
     let manipulation = &analysis.manipulation;
     let interactions = manipulation.state.interactions;
     let gradient_on = interactions.contains(Interaction::Gradient);
-    let drag_on = interactions.contains(Interaction::DragArm);
     let shoulder = frame.to_px(DVec2::ZERO);
     let tip = frame.to_px(analysis.tip);
-    let elbow = frame.to_px(analysis.elbow);
     let target = frame.to_px(manipulation.state.target());
     let gradient = manipulation.gradient.position_gradient;
 
@@ -81,11 +78,6 @@ pub(crate) fn arm_marks(analysis: &Analysis, frame: &Frame) -> Vec<Mark> {
         frame.to_px(analysis.tip + gradient),
         gradient_on && is_drawn(gradient),
     ));
-    marks.extend([
-        handle("target-handle", target, gradient_on),
-        handle("elbow-handle", elbow, drag_on),
-        handle("tip-handle", tip, drag_on),
-    ]);
     marks
 }
 
@@ -132,18 +124,35 @@ pub(crate) fn velocity_underlay(analysis: &Analysis, frame: &Frame) -> Vec<Mark>
     marks
 }
 
-/// The velocity plot's handle, drawn last: at the requested velocity while
-/// there is one, else at the head of the tip-velocity arrow.
-pub(crate) fn velocity_handle(analysis: &Analysis, frame: &Frame) -> Mark {
+/// Where each handle of [`crate::HANDLES`] sits, as a fraction of the plot's
+/// width and height from its top left corner, and whether it is shown.
+pub(crate) fn handle_positions(analysis: &Analysis) -> [(DVec2, bool); 4] {
     let manipulation = &analysis.manipulation;
-    let on = manipulation
-        .state
-        .interactions
-        .contains(Interaction::RequestVelocity);
-    let at = manipulation
+    let interactions = manipulation.state.interactions;
+    let arm = super::arm::frame(analysis);
+    let velocity = super::velocity::frame(analysis);
+    let at = |frame: &Frame, point: DVec2| frame.to_px(point) / SIZE;
+    let asked = manipulation
         .request
         .map_or(analysis.velocity, |(asked, _)| asked);
-    handle("velocity-handle", frame.to_px(at), on)
+    [
+        (
+            at(&arm, manipulation.state.target()),
+            interactions.contains(Interaction::Gradient),
+        ),
+        (
+            at(&arm, analysis.elbow),
+            interactions.contains(Interaction::DragArm),
+        ),
+        (
+            at(&arm, analysis.tip),
+            interactions.contains(Interaction::DragArm),
+        ),
+        (
+            at(&velocity, asked),
+            interactions.contains(Interaction::RequestVelocity),
+        ),
+    ]
 }
 
 /// A sentence for the arm plot's description about the target and gradient.
@@ -178,14 +187,6 @@ pub(crate) fn velocity_description(analysis: &Analysis) -> String {
 /// A vector is drawn unless both components read as 0.000.
 fn is_drawn(vector: DVec2) -> bool {
     vector.x.abs() >= 5e-4 || vector.y.abs() >= 5e-4
-}
-
-fn handle(key: &'static str, centre: DVec2, shown: bool) -> Mark {
-    Mark::new(key, Tag::Circle, "handle")
-        .attr("cx", px(centre.x))
-        .attr("cy", px(centre.y))
-        .attr("r", px(HANDLE_RADIUS))
-        .shown(shown)
 }
 
 /// A shaft and a head from `from` to `to` (user units), both hidden when not `shown`.

@@ -109,7 +109,6 @@ fn scene(analysis: &Analysis) -> PlotScene {
             .attr("cy", px(origin.y))
             .attr("r", px(2.5)),
     );
-    marks.push(manipulation::velocity_handle(analysis, &frame));
 
     let describe = |vector: DVec2| {
         if is_drawn(vector) {
