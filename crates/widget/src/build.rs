@@ -9,7 +9,7 @@
 
 use experiment::plot::svg::{escape, swatch_markup};
 use experiment::plot::{PLOTS, PlotScene};
-use experiment::{CONTROLS, Preset, READOUT_KEYS, Readout};
+use experiment::{CONTROLS, Overlays, Preset, READOUT_KEYS, Readout};
 use kinematics::format::fixed;
 use wasm_bindgen::JsCast;
 use wasm_bindgen::prelude::*;
@@ -42,6 +42,7 @@ pub(crate) struct Parts {
     pub(crate) presets: bool,
     pub(crate) readouts: bool,
     pub(crate) plots: Vec<&'static str>,
+    pub(crate) overlays: Overlays,
 }
 
 impl Default for Parts {
@@ -51,6 +52,7 @@ impl Default for Parts {
             presets: true,
             readouts: true,
             plots: PLOTS.map(|spec| spec.key).to_vec(),
+            overlays: Overlays::ALL,
         }
     }
 }
@@ -175,8 +177,13 @@ fn markup(plots: &[PlotScene], readouts: &[Readout], parts: &Parts) -> String {
         }
         out.push_str("</svg><ul class=\"legend\">");
         for entry in spec.legend {
+            // An overlay switched off takes its legend entry with it.
+            let shown = entry
+                .overlay
+                .is_none_or(|overlay| parts.overlays.contains(overlay));
             out.push_str(&format!(
-                "<li><svg class=\"swatch\" viewBox=\"0 0 24 12\" aria-hidden=\"true\">{}</svg><span>{}</span></li>",
+                "<li{}><svg class=\"swatch\" viewBox=\"0 0 24 12\" aria-hidden=\"true\">{}</svg><span>{}</span></li>",
+                hidden(shown),
                 swatch_markup(entry.swatch, entry.class),
                 escape(entry.label)
             ));

@@ -10,11 +10,14 @@ mod build;
 mod dom;
 mod embed;
 mod lesson;
+mod motion;
 
 use std::cell::RefCell;
 use std::rc::Rc;
 
-use experiment::{CONTROLS, ControlId, Controls, Notice, Preset, Scene, view};
+use experiment::{
+    CONTROLS, ControlId, Controls, Notice, Overlay, Overlays, Preset, Scene, ViewOptions, view_with,
+};
 use wasm_bindgen::JsCast;
 use wasm_bindgen::prelude::*;
 use web_sys::{Element, HtmlElement, HtmlInputElement, ShadowRoot};
@@ -72,6 +75,10 @@ struct Inner {
     pending_announcement: String,
     listeners: Vec<Listener>,
     _height_reporter: Option<embed::HeightReporter>,
+    /// The overlays shown and how far through the step the arm is drawn.
+    view_options: ViewOptions,
+    /// The motion control under the arm plot, when the motion overlay is on.
+    motion: Option<motion::MotionControl>,
     frame_callback: Option<Closure<dyn FnMut()>>,
     announce_callback: Option<Closure<dyn FnMut()>>,
 }
@@ -137,8 +144,8 @@ fn show_fault(container: &Element, message: &str) {
 impl Widget {
     /// Builds the experiment inside `root` (the host's shadow root), taking its
     /// initial state from the host's `preset`, `q1`, `q2`, `rate1`, `rate2` and
-    /// `dt` attributes and what to show from `controls`, `presets`, `readouts`
-    /// and `plots`.
+    /// `dt` attributes and what to show from `controls`, `presets`, `readouts`,
+    /// `plots` and `overlays`.
     #[wasm_bindgen(constructor)]
     pub fn new(host: HtmlElement, root: ShadowRoot) -> Result<Widget, JsValue> {
         install_panic_hook();
@@ -150,7 +157,9 @@ impl Widget {
         }
         let (controls, notices) = Controls::from_query(&query);
         let parts = parts_from_attributes(&host);
-        let scene = view(&controls).map_err(|error| JsValue::from_str(&error.to_string()))?;
+        let view_options = ViewOptions::with_overlays(parts.overlays);
+        let scene = view_with(&controls, &view_options)
+            .map_err(|error| JsValue::from_str(&error.to_string()))?;
         let container = html(&document, "div", "widget")?;
         container.set_attribute("part", "widget")?;
         root.append_child(&container)?;
@@ -169,10 +178,15 @@ impl Widget {
             pending_announcement: String::new(),
             listeners: Vec::new(),
             _height_reporter: embed::HeightReporter::start(&host)?,
+            view_options,
+            motion: None,
             frame_callback: None,
             announce_callback: None,
         }));
         attach_listeners(&inner)?;
+        if parts.overlays.contains(Overlay::Motion) && parts.plots.contains(&"arm") {
+            motion::attach(&inner, &container)?;
+        }
         {
             let mut state = inner.borrow_mut();
             state.sync_inputs();
@@ -288,7 +302,8 @@ fn attribute_query(host: &HtmlElement) -> String {
 }
 
 /// `controls="false"`, `presets="false"`, `readouts="false"` hide those parts;
-/// `plots="arm"` lists the plots to show (all by default, `none` for none).
+/// `plots="arm"` lists the plots to show (all by default, `none` for none);
+/// `overlays="ellipse motion"` lists the overlays (all by default, `none`).
 fn parts_from_attributes(host: &HtmlElement) -> Parts {
     let shown = |name: &str| {
         host.get_attribute(name)
@@ -304,6 +319,9 @@ fn parts_from_attributes(host: &HtmlElement) -> Parts {
         parts
             .plots
             .retain(|key| list.split([' ', ',']).any(|wanted| wanted.trim() == *key));
+    }
+    if let Some(list) = host.get_attribute("overlays") {
+        parts.overlays = Overlays::from_list(&list);
     }
     parts
 }
@@ -436,7 +454,7 @@ fn render(inner: &Rc<RefCell<Inner>>) {
     let fire_change = {
         let mut state = inner.borrow_mut();
         state.frame_pending = false;
-        match view(&state.controls) {
+        match view_with(&state.controls, &state.view_options) {
             Ok(scene) => state.apply(&scene),
             Err(error) => state.show_error(&error.to_string()),
         }
@@ -546,6 +564,10 @@ impl Inner {
             let _ = button.set_attribute("aria-pressed", if pressed { "true" } else { "false" });
         }
         self.pending_announcement.clone_from(&scene.announcement);
+        let fraction = self.view_options.motion_fraction();
+        if let Some(motion) = self.motion.as_mut() {
+            motion.show_time(&self.controls, fraction);
+        }
     }
 
     /// Moves every slider and number field to the current values.
