@@ -4,7 +4,7 @@
 // bench site (dist/ plus baseline/), serves it, runs the native bench and passes its result here.
 //
 //   node bench/run.mjs --base-url http://127.0.0.1:PORT --site DIR [--rounds 5] [--steps 300]
-//                      [--updates 90] [--loads 3] [--native view_ns,analyse_ns]
+//                      [--updates 90] [--loads 2] [--native view_ns,analyse_ns]
 //                      [--out bench-results/latest.json] [--md bench-results/latest.md]
 //
 // A round loads ours and the baseline (in alternating order) and on each waits for the first
@@ -58,7 +58,7 @@ const METRICS = [
 function parseArgs(argv) {
   const options = {
     baseUrl: 'http://127.0.0.1:8000', site: 'dist', rounds: 5, steps: 300, updates: 90,
-    loads: 3, native: null, out: 'bench-results/latest.json', md: 'bench-results/latest.md',
+    loads: 2, native: null, out: 'bench-results/latest.json', md: 'bench-results/latest.md',
   };
   const names = {
     '--base-url': 'baseUrl', '--site': 'site', '--rounds': 'rounds', '--steps': 'steps',
@@ -403,7 +403,8 @@ async function main() {
     f.baseline ? fmt(f.baseline.median, f.digits) : '–', f.baseline ? `${fmt(f.ratio, 2)}×` : '–',
     f.pairedRatios ? `${fmt(f.pairedRatios.min, 2)}–${fmt(f.pairedRatios.max, 2)}` : '–',
   ]);
-  sections.push(`### Time (medians; first render over ${loads.ours.length} loads of each page, the rest over ${options.rounds} rounds)\n\n`
+  const plural = (n, word) => `${n} ${word}${n === 1 ? '' : 's'}`;
+  sections.push(`### Time (medians; first render over ${plural(loads.ours.length, 'load')} of each page, the rest over ${plural(options.rounds, 'round')})\n\n`
     + 'ratio = median of ours / median of the baseline; side-by-side ratios = the smallest and largest ratio of two samples taken in the same round.\n\n'
     + `${table(['figure', 'ours', 'baseline', 'ratio', 'side-by-side ratios'], timeRows)}\n`);
   if (native) {

@@ -1,15 +1,20 @@
 /**
- * @file The benchmark's baseline: the same experiment as `<jacobian-arm>`,
- * written by hand in plain JavaScript, with no WebAssembly and no view model.
+ * @file The benchmark's baseline: the same experiment as `<jacobian-arm>` (in
+ * its default configuration: every plot and overlay, no interactions),
+ * written by hand in plain JavaScript with no WebAssembly and no view model.
  *
- * It builds the same shadow-root DOM (same elements, classes, attributes and
+ * It builds the same shadow-root DOM (elements, classes, attributes, text and
  * stylesheets) and, on each input event, computes the arm's kinematics with
  * inline formulas and sets attributes and text in place, skipping values that
- * did not change, exactly as the widget does. `bench/run.mjs` checks that both
- * produce the same shadow-root markup for the states it visits.
+ * did not change, as the widget does. `bench/run.mjs` checks after every drag
+ * and every run of updates that both shadow roots hold the same content, so
+ * the comparison stays like for like; when the widget changes what it shows,
+ * this file has to follow.
  *
- * Only used by `cargo xtask bench`; it is not part of the shipped site.
+ * Only `cargo xtask bench` serves it; it is not part of the shipped site.
  */
+
+// ---------------------------------------------------------------- constants
 
 const CONTROLS = [
   { key: 'q1', label: 'Shoulder angle q₁', unit: '°', spoken: 'degrees', min: -180, max: 180, step: 1, value: 0, decimals: 0 },
@@ -29,33 +34,48 @@ const READOUTS = [
   ['tip', 'Tip position', 'm'], ['shoulder', 'Shoulder contribution', 'm/s'],
   ['elbow', 'Elbow contribution', 'm/s'], ['velocity', 'Tip velocity', 'm/s'],
   ['speed', 'Tip speed', 'm/s'], ['rank', 'Rank', ''], ['determinant', 'Determinant', 'm²/rad²'],
-  ['duration', 'Step duration', 's'], ['angle-change', 'Joint angle change', 'rad'],
-  ['linear', 'Linear step prediction', 'm'], ['exact', 'Exact step position', 'm'],
-  ['error', 'Step error', 'm'],
+  ['singular-values', 'Singular values σ₁, σ₂', 'm/rad'], ['duration', 'Step duration', 's'],
+  ['angle-change', 'Joint angle change', 'rad'], ['linear', 'Linear step prediction', 'm'],
+  ['exact', 'Exact step position', 'm'], ['error', 'Step error', 'm'],
+  ['slope', 'Error slope at Δt (log-log)', ''],
 ];
 const PLOTS = [
   { key: 'arm', title: 'Arm and step positions (m)', legend: [
     ['mark-link', 'Links and joints', 'line'], ['mark-tip', 'Current tip', 'dot'],
     ['mark-linear', 'Linear prediction f(q) + JΔq', 'open'], ['mark-exact', 'Exact step f(q + Δq)', 'filled'],
+    ['mark-ellipse', 'Velocity ellipse: J × every unit rate pair, over 0.5 s', 'line'],
+    ['mark-path-exact', 'Exact tip path during the step', 'line'],
+    ['mark-path-linear', 'Linear path f(q) + J q̇ t (dashed)', 'line'],
   ] },
   { key: 'velocity', title: 'Velocity contributions (m/s)', legend: [
     ['mark-shoulder', 'Shoulder: column 1 × q̇₁ (dashed)', 'line'],
     ['mark-elbow', 'Elbow: column 2 × q̇₂ (dotted)', 'line'],
     ['mark-sum', 'Sum: tip velocity (solid)', 'line'],
+    ['mark-reachable', 'Rank 1: the only line velocities can lie on', 'line'],
+  ] },
+  { key: 'convergence', title: 'Step error against step duration (m)', legend: [
+    ['mark-curve', 'Step error ‖p_exact − p_linear‖ (solid)', 'line'],
+    ['mark-reference', 'Slope 2 through the current point, error ∝ Δt² (wide band)', 'line'],
+    ['mark-current', 'Current Δt', 'dot'],
   ] },
 ];
 const SWATCHES = {
-  dot: ['circle', { cx: '12', cy: '6', r: '4.5' }],
-  open: ['rect', { x: '7', y: '1', width: '10', height: '10' }],
-  filled: ['rect', { x: '8', y: '2', width: '8', height: '8' }],
-  line: ['line', { x1: '1', y1: '6', x2: '23', y2: '6' }],
+  dot: (c) => `<circle class="${c}" cx="12" cy="6" r="4.5"/>`,
+  open: (c) => `<rect class="${c}" x="7" y="1" width="10" height="10"/>`,
+  filled: (c) => `<rect class="${c}" x="8" y="2" width="8" height="8"/>`,
+  line: (c) => `<line class="${c}" x1="1" y1="6" x2="23" y2="6"/>`,
 };
-const SVG = 'http://www.w3.org/2000/svg';
 const HALF_PI = Math.PI / 2;
 const LEFT = 44, TOP = 12, INNER = 264, MAX_TICKS = 11;
+const ELLIPSE_SECONDS = 0.5, ELLIPSE_POINTS = 72, PATH_POINTS = 33;
+const FLOOR = 2 * 1e-12; // error floor: reach × 10⁻¹²
+const SLOPE_RATIO = 1.05;
+const TARGET = [1, 2]; // the default loss target, hidden while interactions are off
+const TWENTIETH_DECADE = 1.1220184543019633;
 
-// ---- numbers as text: fixed decimals, half away from zero, never "-0.000" ----
+// ---------------------------------------------------------------- numbers as text
 
+/** Fixed decimals, half away from zero, never "-0.000". */
 function fixed(value, decimals) {
   if (Number.isNaN(value)) return 'NaN';
   if (!Number.isFinite(value)) return value > 0 ? '∞' : '-∞';
@@ -70,8 +90,6 @@ function fixed(value, decimals) {
 }
 const pair = (v, d) => `(${fixed(v[0], d)}, ${fixed(v[1], d)})`;
 const px = (value) => fixed(value, 2);
-const len = (v) => Math.sqrt(v[0] * v[0] + v[1] * v[1]);
-const perp = (v) => [-v[1], v[0]];
 
 function formatControl(c, value) {
   let d = c.decimals;
@@ -83,7 +101,49 @@ function formatControl(c, value) {
   return fixed(value, d);
 }
 
-// ---- the arm's kinematics ----
+/** xⁿ by repeated squaring, as compiled code computes an integer power. */
+function powi(x, n) {
+  let r = 1, b = Math.abs(n);
+  for (;;) {
+    if (b & 1) r *= x;
+    b = Math.trunc(b / 2);
+    if (b === 0) break;
+    x *= x;
+  }
+  return n < 0 ? 1 / r : r;
+}
+
+const SUPERSCRIPT = '⁰¹²³⁴⁵⁶⁷⁸⁹';
+function powerOfTen(exponent) {
+  if (exponent === 0) return '1';
+  if (exponent === 1) return '10';
+  return `10${exponent < 0 ? '⁻' : ''}${[...String(Math.abs(exponent))].map((d) => SUPERSCRIPT[d]).join('')}`;
+}
+function decimalPowerOfTen(exponent) {
+  if (exponent >= 0) return `1${'0'.repeat(exponent)}`;
+  const places = Math.min(-exponent, 9);
+  return fixed(1 / 10 ** places, places);
+}
+const log10Or = (value, fallback) => (value > 0 && Number.isFinite(value) ? Math.log10(value) : fallback);
+const decadeAtOrBelow = (value) => Math.floor(log10Or(value, 0) + 1e-9);
+const decadeAtOrAbove = (value) => Math.ceil(log10Or(value, 0) - 1e-9);
+function scientific(value, decimals) {
+  if (!(value > 0 && Number.isFinite(value))) return fixed(value, decimals);
+  let exponent = decadeAtOrBelow(value);
+  let mantissa = value / powi(10, exponent);
+  if (fixed(mantissa, decimals).startsWith('10')) { exponent += 1; mantissa /= 10; }
+  if (exponent >= -3 && exponent < 3) return fixed(value, Math.max(decimals - exponent, 0));
+  return `${fixed(mantissa, decimals)} × ${powerOfTen(exponent)}`;
+}
+
+// ---------------------------------------------------------------- vectors and kinematics
+
+const add = (a, b) => [a[0] + b[0], a[1] + b[1]];
+const sub = (a, b) => [a[0] - b[0], a[1] - b[1]];
+const mul = (a, s) => [a[0] * s, a[1] * s];
+const perp = (v) => [-v[1], v[0]];
+const dot = (a, b) => a[0] * b[0] + a[1] * b[1];
+const len = (v) => Math.sqrt(dot(v, v));
 
 function radians(degrees) {
   const quarters = degrees / 90;
@@ -98,11 +158,13 @@ function sinCos(angle) {
   return [Math.sin(angle), Math.cos(angle)];
 }
 
+/** The unit directions of the upper link and the forearm. */
 function links(a1, a2) {
   const [s1, c1] = sinCos(a1);
   const [s2, c2] = sinCos(a2);
   return [[c1, s1], [c1 * c2 - s1 * s2, s1 * c2 + c1 * s2]];
 }
+const tipAt = (a1, a2) => { const [u, f] = links(a1, a2); return add(u, f); };
 
 function positiveFirst(v) {
   const leading = Math.abs(v[0]) > 1e-12 ? v[0] : v[1];
@@ -112,46 +174,87 @@ function positiveFirst(v) {
 
 function normalised(v) {
   const rcp = 1 / len(v);
-  return Number.isFinite(rcp) && rcp > 0 ? [v[0] * rcp, v[1] * rcp] : [0, 0];
+  return Number.isFinite(rcp) && rcp > 0 ? mul(v, rcp) : [0, 0];
 }
 
-function analyse(values) {
+/** f(q), f(q) + JΔq and f(q + Δq) for a step of `duration` with the rates held. */
+function finiteStep(s, duration) {
+  const change = [s.rate1 * duration, s.rate2 * duration];
+  const linear = add(s.tip, [s.col0[0] * change[0] + s.col1[0] * change[1], s.col0[1] * change[0] + s.col1[1] * change[1]]);
+  const exact = tipAt(s.a1 + change[0], s.a2 + change[1]);
+  return { change, linear, exact, error: len(sub(exact, linear)) };
+}
+
+/** Singular values and axes of J from its rotation and reflection parts. */
+function ellipseOf(col0, col1) {
+  const [a, c] = col0, [b, d] = col1;
+  const e = (a + d) / 2, f = (a - d) / 2, g = (c + b) / 2, h = (c - b) / 2;
+  const q = Math.hypot(e, h), r = Math.hypot(f, g);
+  const axisAngle = (Math.atan2(g, f) + Math.atan2(h, e)) / 2;
+  const major = [Math.cos(axisAngle), Math.sin(axisAngle)];
+  const minor = q >= r ? perp(major) : mul(perp(major), -1);
+  return { values: [q + r, Math.abs(q - r)], axes: [major, minor] };
+}
+
+function analyse(values, fraction) {
   const [q1, q2, rate1, rate2, dt] = values;
   const a1 = radians(q1), a2 = radians(q2);
   const [upper, fore] = links(a1, a2);
-  const tip = [upper[0] + fore[0], upper[1] + fore[1]];
+  const tip = add(upper, fore);
   const col0 = perp(tip), col1 = perp(fore);
-  const shoulder = [col0[0] * rate1, col0[1] * rate1];
-  const elbow = [col1[0] * rate2, col1[1] * rate2];
-  const velocity = [shoulder[0] + elbow[0], shoulder[1] + elbow[1]];
+  const shoulder = mul(col0, rate1), elbow = mul(col1, rate2);
+  const s = { values, a1, a2, rate1, rate2, elbow: upper, tip, col0, col1, shoulder, elbowRate: elbow, velocity: add(shoulder, elbow) };
   const singular = a2 % Math.PI === 0 && Math.abs(a2) <= 4 * Math.PI;
-  let rank1 = null;
+  s.determinant = singular ? 0 : Math.sin(a2);
   if (singular) {
     const rows = [[col0[0], col1[0]], [col0[1], col1[1]]];
-    const sq = (v) => v[0] * v[0] + v[1] * v[1];
-    const row = sq(rows[0]) >= sq(rows[1]) ? rows[0] : rows[1];
-    const column = sq(col0) >= sq(col1) ? col0 : col1;
+    const row = dot(rows[0], rows[0]) >= dot(rows[1], rows[1]) ? rows[0] : rows[1];
+    const column = dot(col0, col0) >= dot(col1, col1) ? col0 : col1;
     const reachable = positiveFirst(normalised(column));
-    rank1 = { nullRates: positiveFirst(normalised(perp(row))), reachable, lost: positiveFirst(perp(reachable)) };
+    s.rank1 = { nullRates: positiveFirst(normalised(perp(row))), reachable, lost: positiveFirst(perp(reachable)) };
+    s.ellipse = { values: [Math.sqrt(dot(col0, col0) + dot(col1, col1)), 0], axes: [reachable, s.rank1.lost] };
+  } else {
+    s.rank1 = null;
+    s.ellipse = ellipseOf(col0, col1);
   }
-  const change = [rate1 * dt, rate2 * dt];
-  const linear = [tip[0] + (col0[0] * change[0] + col1[0] * change[1]), tip[1] + (col0[1] * change[0] + col1[1] * change[1])];
-  const [eu, ef] = links(a1 + change[0], a2 + change[1]);
-  const exact = [eu[0] + ef[0], eu[1] + ef[1]];
-  return {
-    values, elbow: upper, tip, col0, col1, shoulder, elbowRate: elbow, velocity, rank1,
-    determinant: singular ? 0 : Math.sin(a2), change, linear, exact,
-    error: len([exact[0] - linear[0], exact[1] - linear[1]]),
-  };
+  s.step = finiteStep(s, dt);
+  // The step error at 61 durations, 20 a decade from 1 ms to 1 s, and its slope at Δt.
+  s.samples = [];
+  for (let i = 0; i < 61; i += 1) {
+    const duration = i < 60 ? [1e-3, 1e-2, 1e-1][Math.floor(i / 20)] * powi(TWENTIETH_DECADE, i % 20) : 1;
+    s.samples.push([duration, finiteStep(s, duration).error]);
+  }
+  if (rate1 === 0 && rate2 === 0) s.slope = 'none: rates are zero';
+  else if (dt === 0) s.slope = 'none: Δt is zero';
+  else {
+    const longer = finiteStep(s, dt * SLOPE_RATIO).error, shorter = finiteStep(s, dt / SLOPE_RATIO).error;
+    s.slopeValue = longer >= FLOOR && shorter >= FLOOR ? Math.log(longer / shorter) / (2 * Math.log(SLOPE_RATIO)) : null;
+    s.slope = s.slopeValue === null ? 'none: no error' : fixed(s.slopeValue, 2);
+  }
+  // The motion over the step: the exact tip path, and the arm `fraction` of the way through.
+  s.path = [];
+  for (let i = 0; i < PATH_POINTS; i += 1) {
+    const t = dt * (i / (PATH_POINTS - 1));
+    s.path.push(tipAt(a1 + rate1 * t, a2 + rate2 * t));
+  }
+  s.time = dt * fraction;
+  const [upperNow, foreNow] = links(a1 + rate1 * s.time, a2 + rate2 * s.time);
+  s.elbowNow = upperNow;
+  s.tipNow = add(upperNow, foreNow);
+  s.linearNow = finiteStep(s, s.time).linear;
+  return s;
 }
 
-// ---- readouts and sentences ----
+// ---------------------------------------------------------------- readouts and sentences
 
 function readoutTexts(s) {
+  const st = s.step;
   return [
     pair(s.tip, 3), pair(s.shoulder, 3), pair(s.elbowRate, 3), pair(s.velocity, 3),
     fixed(len(s.velocity), 3), s.rank1 ? '1 of 2' : '2 of 2', fixed(s.determinant, 3),
-    fixed(s.values[4], 2), pair(s.change, 3), pair(s.linear, 3), pair(s.exact, 3), fixed(s.error, 6),
+    `${fixed(s.ellipse.values[0], 3)}, ${fixed(s.ellipse.values[1], 3)}`,
+    fixed(s.values[4], 2), pair(st.change, 3), pair(st.linear, 3), pair(st.exact, 3), fixed(st.error, 6),
+    s.slope,
   ];
 }
 
@@ -159,20 +262,28 @@ function statusSentence(s) {
   const duration = fixed(s.values[4], 2);
   if (!s.rank1) {
     const full = 'Full rank: the columns of J point in different directions, so some pair of rates drives the tip any way you like.';
-    if (s.change[0] === 0 && s.change[1] === 0) {
+    if (s.step.change[0] === 0 && s.step.change[1] === 0) {
       return `${full} With no joint motion over the step (Δt = ${duration} s or zero rates) the prediction and the exact position coincide; lengthen Δt or set a rate to compare them.`;
     }
-    return `${full} Over ${duration} s the straight-line prediction misses the exact position by ${fixed(s.error, 6)} m; shorten Δt to see how quickly the linear model becomes exact.`;
+    return `${full} Over ${duration} s the straight-line prediction misses the exact position by ${fixed(s.step.error, 6)} m; shorten Δt to see how quickly the linear model becomes exact.`;
   }
   const shape = s.values[1] === 0 ? 'straight (q₂ = 0°)' : 'folded (q₂ = ±180°)';
-  const drift = fixed(len([s.exact[0] - s.tip[0], s.exact[1] - s.tip[1]]), 6);
+  const drift = fixed(len(sub(s.step.exact, s.tip)), 6);
   const motion = len(s.velocity) < 5e-4
     ? `The current rates are such a pair: the tip starts at rest, yet over ${duration} s it moves ${drift} m, because J changes as the arm turns.`
     : `Over ${duration} s the current rates move the tip ${drift} m.`;
   return `Rank 1: the arm is ${shape}, so both columns of J lie along ${pair(s.rank1.reachable, 3)} and no choice of rates moves the tip along ${pair(s.rank1.lost, 3)} at this instant. Rates along ${pair(s.rank1.nullRates, 3)} rad/s give zero tip velocity. ${motion}`;
 }
 
-// ---- plots: square equal-scale frames, ticks, marks ----
+// ---------------------------------------------------------------- plots
+
+/** One SVG mark: its element, class and key, its attributes in order, text and visibility. */
+const mark = (tag, cls, key, attrs, visible = true, text = '') => ({ tag, cls, key, attrs, visible, text });
+const line = (cls, key, a, b, visible) => mark('line', cls, key, [['x1', px(a[0])], ['y1', px(a[1])], ['x2', px(b[0])], ['y2', px(b[1])]], visible);
+const circle = (cls, key, c, r, visible) => mark('circle', cls, key, [['cx', px(c[0])], ['cy', px(c[1])], ['r', px(r)]], visible);
+const square = (cls, key, c, h) => mark('rect', cls, key, [['x', px(c[0] - h)], ['y', px(c[1] - h)], ['width', px(2 * h)], ['height', px(2 * h)]]);
+const path = (points, close) => points.map((p, i) => `${i ? 'L' : 'M'}${px(p[0])} ${px(p[1])}`).join(' ') + (close ? ' Z' : '');
+const drawn = (v) => Math.abs(v[0]) >= 5e-4 || Math.abs(v[1]) >= 5e-4;
 
 function niceAtLeast(value, mantissas) {
   value = Math.max(value, 1e-9);
@@ -189,6 +300,7 @@ function tickDecimals(step) {
   return d;
 }
 
+/** A square, equal-scale frame [−h, h]² with round limits that shows `extent`. */
 function frame(extent) {
   const half = niceAtLeast(Number.isFinite(extent) ? Math.max(extent * 1.1, 1) : 1, [1, 1.5, 2, 2.5, 3, 4, 5, 6, 8]);
   const step = niceAtLeast((2 * half) / (MAX_TICKS - 1), [1, 2, 2.5, 5]);
@@ -198,7 +310,6 @@ function frame(extent) {
   return { half, step, scale, at, decimals, range: `${fixed(-half, decimals)} to ${fixed(half, decimals)}` };
 }
 
-/** Frame, grid, axes, 11 + 11 tick labels and the two axis labels, as [attrs, text, visible]. */
 function axisMarks(f, xLabel, yLabel) {
   const low = f.at([-f.half, -f.half]), high = f.at([f.half, f.half]), origin = f.at([0, 0]);
   const count = Math.floor(f.half / f.step + 1e-9);
@@ -210,110 +321,267 @@ function axisMarks(f, xLabel, yLabel) {
     grid.push(`M${px(p[0])} ${px(high[1])}`, `L${px(p[0])} ${px(low[1])}`, `M${px(low[0])} ${px(p[1])}`, `L${px(high[0])} ${px(p[1])}`);
   }
   const marks = [
-    [[px(low[0]), px(high[1]), px(INNER), px(INNER)], '', true],
-    [[grid.join(' ')], '', true],
-    [[`M${px(low[0])} ${px(origin[1])} L${px(high[0])} ${px(origin[1])} M${px(origin[0])} ${px(high[1])} L${px(origin[0])} ${px(low[1])}`], '', true],
+    mark('rect', 'plot-frame', 'frame', [['x', px(low[0])], ['y', px(high[1])], ['width', px(INNER)], ['height', px(INNER)]]),
+    mark('path', 'plot-grid', 'grid', [['d', grid.join(' ')]]),
+    mark('path', 'plot-axis', 'axes', [['d', path([[low[0], origin[1]], [high[0], origin[1]]]) + ' ' + path([[origin[0], high[1]], [origin[0], low[1]]])]]),
   ];
   const centre = Math.floor(ticks.length / 2), every = ticks.length > 7 ? 2 : 1;
   const labelled = (i) => (i < ticks.length && Math.abs(i - centre) % every === 0 ? ticks[i] : undefined);
-  for (let i = 0; i < MAX_TICKS; i += 1) {
-    const tick = labelled(i), p = f.at([tick ?? 0, tick ?? 0]);
-    marks.push([[px(p[0]), px(low[1] + 16)], tick === undefined ? '' : fixed(tick, f.decimals), tick !== undefined]);
+  for (const axis of ['x', 'y']) {
+    for (let i = 0; i < MAX_TICKS; i += 1) {
+      const tick = labelled(i), p = f.at([tick ?? 0, tick ?? 0]);
+      const at = axis === 'x' ? [['x', px(p[0])], ['y', px(low[1] + 16)]] : [['x', px(low[0] - 6)], ['y', px(p[1] + 4)]];
+      marks.push(mark('text', `tick-label tick-${axis}`, `${axis}-tick-${i}`, at, tick !== undefined, tick === undefined ? '' : fixed(tick, f.decimals)));
+    }
   }
-  for (let i = 0; i < MAX_TICKS; i += 1) {
-    const tick = labelled(i), p = f.at([tick ?? 0, tick ?? 0]);
-    marks.push([[px(low[0] - 6), px(p[1] + 4)], tick === undefined ? '' : fixed(tick, f.decimals), tick !== undefined]);
-  }
-  marks.push([[px(high[0]), px(low[1] + 34)], xLabel, true], [[px(low[0] + 4), px(high[1] + 14)], yLabel, true]);
+  marks.push(
+    mark('text', 'axis-label axis-label-x', 'x-label', [['x', px(high[0])], ['y', px(low[1] + 34)]], true, xLabel),
+    mark('text', 'axis-label axis-label-y', 'y-label', [['x', px(low[0] + 4)], ['y', px(high[1] + 14)]], true, yLabel),
+  );
   return marks;
 }
 
-const AXIS_MARKS = [
-  ['rect', 'plot-frame', 'frame', ['x', 'y', 'width', 'height']],
-  ['path', 'plot-grid', 'grid', ['d']],
-  ['path', 'plot-axis', 'axes', ['d']],
-  ...Array.from({ length: MAX_TICKS }, (_, i) => ['text', 'tick-label tick-x', `x-tick-${i}`, ['x', 'y']]),
-  ...Array.from({ length: MAX_TICKS }, (_, i) => ['text', 'tick-label tick-y', `y-tick-${i}`, ['x', 'y']]),
-  ['text', 'axis-label axis-label-x', 'x-label', ['x', 'y']],
-  ['text', 'axis-label axis-label-y', 'y-label', ['x', 'y']],
-];
-const LINE = ['x1', 'y1', 'x2', 'y2'], CIRCLE = ['cx', 'cy', 'r'], RECT = ['x', 'y', 'width', 'height'];
-/** Every plot's marks: tag, class, key and attribute names, in drawing order. */
-const MARKS = [
-  [...AXIS_MARKS,
-    ['circle', 'mark-reach', 'reach', CIRCLE], ['line', 'mark-link', 'upper-link', LINE],
-    ['line', 'mark-link', 'fore-link', LINE], ['circle', 'mark-joint', 'shoulder-joint', CIRCLE],
-    ['circle', 'mark-joint', 'elbow-joint', CIRCLE], ['circle', 'mark-tip', 'tip', CIRCLE],
-    ['rect', 'mark-exact', 'exact', RECT], ['rect', 'mark-linear', 'linear', RECT]],
-  [...AXIS_MARKS,
-    ['line', 'mark-shoulder', 'shoulder-shaft', LINE], ['polygon', 'mark-shoulder', 'shoulder-head', ['points']],
-    ['line', 'mark-elbow', 'elbow-shaft', LINE], ['polygon', 'mark-elbow', 'elbow-head', ['points']],
-    ['line', 'mark-sum', 'sum-shaft', LINE], ['polygon', 'mark-sum', 'sum-head', ['points']],
-    ['circle', 'mark-origin', 'origin', CIRCLE]],
-];
-
-function armPlot(s) {
-  const extent = [s.elbow, s.tip, s.linear, s.exact].reduce((w, p) => Math.max(w, Math.abs(p[0]), Math.abs(p[1])), 2);
-  const f = frame(extent);
-  const [o, e, t, l, x] = [[0, 0], s.elbow, s.tip, s.linear, s.exact].map(f.at);
-  const circle = (c, r) => [[px(c[0]), px(c[1]), px(r)], '', true];
-  const line = (a, b) => [[px(a[0]), px(a[1]), px(b[0]), px(b[1])], '', true];
-  const square = (c, h) => [[px(c[0] - h), px(c[1] - h), px(2 * h), px(2 * h)], '', true];
-  const marks = axisMarks(f, 'x (m)', 'y (m)');
-  marks.push(circle(o, 2 * f.scale), line(o, e), line(e, t), circle(o, 5), circle(e, 4), circle(t, 6), square(x, 3.5), square(l, 8));
-  const description = `Arm and step positions in metres, axes from ${f.range} on both x and y. Shoulder at the origin, elbow at ${pair(s.elbow, 3)}, tip at ${pair(s.tip, 3)}. After ${fixed(s.values[4], 2)} s with the rates held, the linear prediction is at ${pair(s.linear, 3)} and the exact step at ${pair(s.exact, 3)}, ${fixed(s.error, 6)} m apart.`;
-  return [description, marks];
-}
-
-const drawn = (v) => Math.abs(v[0]) >= 5e-4 || Math.abs(v[1]) >= 5e-4;
-
-function arrow(f, v) {
-  const from = f.at([0, 0]), to = f.at(v);
-  const visible = drawn(v);
-  let head = '', end = from;
+/** An arrow from `from` to `to`: a shaft that stops at a head scaled down for short arrows. */
+function arrow(cls, keys, from, to, visible) {
+  let head, end = from;
   if (visible) {
-    const shaft = [to[0] - from[0], to[1] - from[1]], length = len(shaft);
+    const shaft = sub(to, from), length = len(shaft);
     if (length === 0) {
+      head = '';
       end = to;
     } else {
       const along = [shaft[0] / length, shaft[1] / length];
       const scale = Math.min((length * 0.6) / 11, 1);
       const base = [to[0] - along[0] * 11 * scale, to[1] - along[1] * 11 * scale];
       const across = [-along[1] * 5 * scale, along[0] * 5 * scale];
-      head = `${px(to[0])},${px(to[1])} ${px(base[0] + across[0])},${px(base[1] + across[1])} ${px(base[0] - across[0])},${px(base[1] - across[1])}`;
+      head = [to, add(base, across), sub(base, across)].map((p) => `${px(p[0])},${px(p[1])}`).join(' ');
       end = base;
     }
   } else {
     const point = `${px(from[0])},${px(from[1])}`;
     head = `${point} ${point} ${point}`;
   }
-  return [[[px(from[0]), px(from[1]), px(end[0]), px(end[1])], '', visible], [[head], '', visible]];
+  return [line(cls, keys[0], from, end, visible), mark('polygon', cls, keys[1], [['points', head]], visible)];
+}
+
+function armPlot(s, fraction) {
+  const st = s.step, el = s.ellipse;
+  const moved = fraction > 0;
+  const semi = [mul(el.axes[0], el.values[0]), mul(el.axes[1], el.values[1])];
+  const [major, minor] = semi.map((axis) => mul(axis, ELLIPSE_SECONDS));
+  let extent = [s.elbow, s.tip, st.linear, st.exact].reduce((w, p) => Math.max(w, Math.abs(p[0]), Math.abs(p[1])), 2);
+  const corner = add([Math.abs(s.tip[0]), Math.abs(s.tip[1])], [Math.hypot(major[0], minor[0]), Math.hypot(major[1], minor[1])]);
+  extent = Math.max(extent, corner[0], corner[1], 0);
+  const f = frame(extent);
+  const [shoulder, startElbow, startTip, elbow, tip, linear, exact, linearNow, target] =
+    [[0, 0], s.elbow, s.tip, s.elbowNow, s.tipNow, st.linear, st.exact, s.linearNow, TARGET].map(f.at);
+  const degenerate = el.values[1] === 0;
+  let outline;
+  if (degenerate) {
+    outline = path([f.at(sub(s.tip, major)), f.at(add(s.tip, major))]);
+  } else {
+    const points = [];
+    for (let i = 0; i < ELLIPSE_POINTS; i += 1) {
+      const angle = (2 * Math.PI * i) / ELLIPSE_POINTS;
+      const [sin, cos] = [Math.sin(angle), Math.cos(angle)];
+      points.push(f.at(add(s.tip, mul(add(mul(semi[0], cos), mul(semi[1], sin)), ELLIPSE_SECONDS))));
+    }
+    outline = path(points, true);
+  }
+  const cross = `${path([sub(target, [8, 0]), add(target, [8, 0])])} ${path([sub(target, [0, 8]), add(target, [0, 8])])}`;
+  const marks = axisMarks(f, 'x (m)', 'y (m)');
+  marks.push(
+    circle('mark-reach', 'reach', shoulder, 2 * f.scale),
+    mark('path', 'mark-ellipse', 'ellipse', [['d', outline]]),
+    line('mark-ellipse-axis', 'ellipse-major', startTip, f.at(add(s.tip, major))),
+    line('mark-ellipse-axis', 'ellipse-minor', startTip, f.at(add(s.tip, minor)), !degenerate),
+    line('mark-ghost', 'start-upper-link', shoulder, startElbow, moved),
+    line('mark-ghost', 'start-fore-link', startElbow, startTip, moved),
+    line('mark-path-linear', 'path-linear', startTip, linear),
+    mark('path', 'mark-path-exact', 'path-exact', [['d', path(s.path.map(f.at))]]),
+    line('mark-link', 'upper-link', shoulder, elbow),
+    line('mark-link', 'fore-link', elbow, tip),
+    circle('mark-joint', 'shoulder-joint', shoulder, 5),
+    circle('mark-joint', 'elbow-joint', elbow, 4),
+    circle('mark-start', 'start-tip', startTip, 3, moved),
+    circle('mark-tip', 'tip', tip, 6),
+    square('mark-exact', 'exact', exact, 3.5),
+    square('mark-linear', 'linear', linear, 8),
+    circle('mark-linear-now', 'linear-now', linearNow, 3.5, moved),
+    // What the interactions add, all hidden while they are off.
+    circle('mark-reach', 'reach-inner', shoulder, 0, false),
+    circle('mark-target', 'target', target, 6, false),
+    mark('path', 'mark-target', 'target-cross', [['d', cross]], false),
+    ...arrow('mark-gradient', ['gradient-shaft', 'gradient-head'], f.at(s.tip), f.at(s.tip), false),
+  );
+  let description = `Arm and step positions in metres, axes from ${f.range} on both x and y. Shoulder at the origin, elbow at ${pair(s.elbow, 3)}, tip at ${pair(s.tip, 3)}. After ${fixed(s.values[4], 2)} s with the rates held, the linear prediction is at ${pair(st.linear, 3)} and the exact step at ${pair(st.exact, 3)}, ${fixed(st.error, 6)} m apart.`;
+  description += degenerate
+    ? ` The velocity ellipse at the tip has collapsed to a segment along ${pair(el.axes[0], 3)}: σ₁ = ${fixed(el.values[0], 3)} and σ₂ = 0 m/rad, so no rates move the tip across it.`
+    : ` The velocity ellipse at the tip, J applied to every rate pair of length 1 rad/s and drawn over ${fixed(ELLIPSE_SECONDS, 1)} s, has semi-axes σ₁ = ${fixed(el.values[0], 3)} and σ₂ = ${fixed(el.values[1], 3)} m/rad, the longer along ${pair(el.axes[0], 3)}.`;
+  description += ' The exact tip path runs from the tip to the exact step beside the straight dashed path of the linear prediction.';
+  if (moved) {
+    description += ` The arm is drawn ${fixed(s.time, 2)} s into the step, its tip at ${pair(s.tipNow, 3)} where the linear model says ${pair(s.linearNow, 3)}; the arm at the start is drawn faint.`;
+  }
+  return [description, marks];
 }
 
 function velocityPlot(s) {
   const vectors = [s.shoulder, s.elbowRate, s.velocity];
   const f = frame(vectors.reduce((w, v) => Math.max(w, Math.abs(v[0]), Math.abs(v[1])), 0));
   const marks = axisMarks(f, 'vₓ (m/s)', 'vᵧ (m/s)');
-  for (const v of vectors) marks.push(...arrow(f, v));
-  const o = f.at([0, 0]);
-  marks.push([[px(o[0]), px(o[1]), px(2.5)], '', true]);
+  const nullSpace = s.rank1;
+  const reachable = nullSpace ? nullSpace.reachable : [0, 0];
+  const widest = Math.max(Math.abs(reachable[0]), Math.abs(reachable[1]));
+  const half = widest > 0 ? mul(reachable, f.half / widest) : [0, 0];
+  const corner = f.at([f.half, f.half]), origin = f.at([0, 0]), delivered = f.at(s.velocity);
+  marks.push(
+    line('mark-reachable', 'reachable-line', f.at(mul(half, -1)), f.at(half), !!nullSpace),
+    mark('text', 'plot-note plot-note-end', 'null-space-label', [['x', px(corner[0] - 6)], ['y', px(corner[1] + 16)]], !!nullSpace, nullSpace ? `Null space: q̇ ∝ ${pair(nullSpace.nullRates, 3)} rad/s` : ''),
+    mark('text', 'plot-note plot-note-end', 'null-space-note', [['x', px(corner[0] - 6)], ['y', px(corner[1] + 30)]], !!nullSpace, nullSpace ? 'gives zero tip velocity' : ''),
+    // A requested velocity and its shortfall: hidden while interactions are off.
+    ...arrow('mark-request', ['request-shaft', 'request-head'], origin, delivered, false),
+    line('mark-shortfall', 'shortfall', delivered, delivered, false),
+    ...arrow('mark-shoulder', ['shoulder-shaft', 'shoulder-head'], origin, f.at(vectors[0]), drawn(vectors[0])),
+    ...arrow('mark-elbow', ['elbow-shaft', 'elbow-head'], origin, f.at(vectors[1]), drawn(vectors[1])),
+    ...arrow('mark-sum', ['sum-shaft', 'sum-head'], origin, f.at(vectors[2]), drawn(vectors[2])),
+    circle('mark-origin', 'origin', origin, 2.5),
+  );
   const describe = (v) => (drawn(v) ? `${pair(v, 3)} m/s` : `${pair(v, 3)} m/s (zero, no arrow)`);
-  const description = `Velocity contributions in metres per second, axes from ${f.range} on both vₓ and vᵧ. Shoulder contribution ${describe(vectors[0])}, elbow contribution ${describe(vectors[1])}, their sum, the tip velocity, ${describe(vectors[2])}; speed ${fixed(len(s.velocity), 3)} m/s.`;
+  let description = `Velocity contributions in metres per second, axes from ${f.range} on both vₓ and vᵧ. Shoulder contribution ${describe(vectors[0])}, elbow contribution ${describe(vectors[1])}, their sum, the tip velocity, ${describe(vectors[2])}; speed ${fixed(len(s.velocity), 3)} m/s.`;
+  if (nullSpace) {
+    description += ` At this singular pose every tip velocity lies on the dashed line along ${pair(nullSpace.reachable, 3)}; the null-space rates ${pair(nullSpace.nullRates, 3)} rad/s, and any multiple of them, give zero velocity.`;
+  }
   return [description, marks];
 }
 
-// ---- the element ----
-
-function el(doc, tag, className, text) {
-  const node = doc.createElement(tag);
-  if (className) node.className = className;
-  if (text !== undefined) node.textContent = text;
-  return node;
+/** Log-log axes: Δt from 10⁻³ to 1 s, whole decades of error fitted to the data. */
+function logFrame(values) {
+  let low = Infinity, high = 0;
+  for (const v of values) if (v >= FLOOR && Number.isFinite(v)) { low = Math.min(low, v); high = Math.max(high, v); }
+  let [yLow, yHigh] = high > 0 ? [decadeAtOrBelow(low), decadeAtOrAbove(high)] : [-4, 0];
+  yLow = Math.max(Math.min(yLow, yHigh - 4), yHigh - 12, decadeAtOrBelow(FLOOR));
+  yHigh = Math.max(yHigh, yLow + 1);
+  const at = (p) => [LEFT + ((p[0] + 3) / 3) * INNER, TOP + ((yHigh - p[1]) / (yHigh - yLow)) * INNER];
+  const point = (x, y) => at([Math.log10(x), Math.max(log10Or(y, yLow), yLow)]);
+  return { yLow, yHigh, at, point };
 }
 
-function attrs(node, pairs) {
-  for (const [name, value] of Object.entries(pairs)) node.setAttribute(name, value);
-  return node;
+function logAxisMarks(f, xLabel, yLabel) {
+  const topLeft = f.at([-3, f.yHigh]), bottomRight = f.at([0, f.yLow]);
+  const grid = [];
+  for (let d = -3; d <= 0; d += 1) grid.push(path([[f.at([d, 0])[0], topLeft[1]], [f.at([d, 0])[0], bottomRight[1]]]));
+  for (let d = f.yLow; d <= f.yHigh; d += 1) grid.push(path([[topLeft[0], f.at([0, d])[1]], [bottomRight[0], f.at([0, d])[1]]]));
+  const marks = [
+    mark('rect', 'plot-frame', 'frame', [['x', px(topLeft[0])], ['y', px(topLeft[1])], ['width', px(INNER)], ['height', px(INNER)]]),
+    mark('path', 'plot-grid', 'grid', [['d', grid.join(' ')]]),
+  ];
+  for (let i = 0; i < 4; i += 1) {
+    const decade = -3 + i, shown = decade <= 0;
+    marks.push(mark('text', 'tick-label tick-x', `x-tick-${i}`, [['x', px(f.at([Math.min(decade, 0), 0])[0])], ['y', px(bottomRight[1] + 16)]], shown, shown ? decimalPowerOfTen(decade) : ''));
+  }
+  const every = f.yHigh - f.yLow > 7 ? 2 : 1;
+  for (let i = 0; i <= 12; i += 1) {
+    const decade = f.yHigh - i, shown = decade >= f.yLow && i % every === 0;
+    marks.push(mark('text', 'tick-label tick-y', `y-tick-${i}`, [['x', px(topLeft[0] - 6)], ['y', px(f.at([0, Math.max(decade, f.yLow)])[1] + 4)]], shown, shown ? powerOfTen(decade) : ''));
+  }
+  marks.push(
+    mark('text', 'axis-label axis-label-x', 'x-label', [['x', px(bottomRight[0])], ['y', px(bottomRight[1] + 34)]], true, xLabel),
+    mark('text', 'axis-label axis-label-y', 'y-label', [['x', px(topLeft[0] + 4)], ['y', px(topLeft[1] + 14)]], true, yLabel),
+  );
+  return [marks, topLeft, bottomRight];
+}
+
+function convergencePlot(s) {
+  const dt = s.values[4], error = s.step.error;
+  const f = logFrame([...s.samples.map((x) => x[1]), error]);
+  const hasCurve = s.samples.some((x) => x[1] >= FLOOR);
+  const currentShown = dt >= 1e-3 && dt <= 1 && error >= FLOOR;
+  const anchor = currentShown ? [dt, error] : s.samples.find((x) => x[1] >= FLOOR);
+  let reference = null;
+  if (anchor) {
+    const x0 = log10Or(anchor[0], -3), y0 = log10Or(anchor[1], f.yLow);
+    const yAt = (x) => y0 + 2 * (x - x0), xAt = (y) => x0 + (y - y0) / 2;
+    let start = -3, end = 0;
+    if (yAt(start) < f.yLow) start = xAt(f.yLow);
+    if (yAt(end) > f.yHigh) end = xAt(f.yHigh);
+    if (start < end) reference = path([f.at([start, yAt(start)]), f.at([end, yAt(end)])]);
+  }
+  const current = f.point(Math.max(dt, 1e-3), Math.max(error, FLOOR));
+  const [marks, topLeft, bottomRight] = logAxisMarks(f, 'Δt (s)', 'error (m)');
+  const centre = [(topLeft[0] + bottomRight[0]) / 2, (topLeft[1] + bottomRight[1]) / 2];
+  const note = hasCurve ? '' : s.slope === 'none: rates are zero' ? 'Zero rates: no error at any Δt' : 'The linear step is exact here';
+  marks.push(
+    mark('path', 'mark-reference', 'reference', [['d', reference ?? '']], reference !== null),
+    mark('path', 'mark-curve', 'curve', [['d', path(s.samples.map(([x, y]) => f.point(x, y)))]], hasCurve),
+    circle('mark-current', 'current', current, 5, currentShown),
+    mark('text', 'plot-note plot-note-end', 'slope-note', [['x', px(bottomRight[0] - 6)], ['y', px(bottomRight[1] - 8)]], true, `slope at Δt = ${fixed(dt, 2)} s: ${s.slope}`),
+    mark('text', 'plot-note plot-note-centre', 'note', [['x', px(centre[0])], ['y', px(centre[1])]], !hasCurve, note),
+  );
+  const axes = `Step error against step duration on log-log axes: Δt from 0.001 to 1 s, error from ${powerOfTen(f.yLow)} to ${powerOfTen(f.yHigh)} m.`;
+  if (!hasCurve) {
+    const why = s.slope === 'none: rates are zero'
+      ? 'Both rates are zero, so the joints do not move and the error is zero at every Δt; there is no curve to draw.'
+      : `The joints move, but the linear prediction stays within ${powerOfTen(-12)} m of the exact step at every Δt, so there is no curve to draw.`;
+    return [`${axes} ${why}`, marks];
+  }
+  const errorText = (e) => (e >= 1e-4 ? fixed(e, 6) : scientific(e, 2));
+  const span = `The error grows from ${errorText(s.samples[0][1])} m at 0.001 s to ${errorText(s.samples[60][1])} m at 1 s.`;
+  let currentText;
+  if (currentShown) {
+    const slope = s.slopeValue !== undefined && s.slopeValue !== null
+      ? `the local slope is ${s.slope}; at a slope of 2, halving Δt quarters the error`
+      : `the local slope is ${s.slope}`;
+    currentText = `At the current Δt = ${fixed(dt, 2)} s the error is ${errorText(error)} m and ${slope}. A wide band of slope 2 passes through the current point.`;
+  } else {
+    currentText = `The current Δt = ${fixed(dt, 2)} s is off the axis, so no point is marked; the band of slope 2 starts from the curve at 0.001 s.`;
+  }
+  return [`${axes} ${span} ${currentText}`, marks];
+}
+
+const scenes = (s, fraction) => [armPlot(s, fraction), velocityPlot(s), convergencePlot(s)];
+
+// ---------------------------------------------------------------- the element
+
+const MOTION = '<div class="motion" role="group" aria-labelledby="motion-label">'
+  + '<label id="motion-label" for="motion-scrub">Time within the step</label>'
+  + '<div class="motion-inputs"><button type="button" class="motion-play">Play</button>'
+  + '<input class="motion-scrub" id="motion-scrub" type="range" min="0" max="1" step="0.01" value="0">'
+  + '<span class="motion-time" aria-hidden="true"></span></div>'
+  + '<p class="motion-note" hidden>Play is off because your system asks for reduced motion; drag the slider to move through the step.</p></div>';
+
+/** The widget's structure as one markup string: fixed text only, values are set later. */
+function markup(plotMarks) {
+  let out = '<p class="notice" role="status" hidden></p><div class="layout"><div class="panel">'
+    + '<fieldset class="controls"><legend>Joint angles, rates and step</legend>';
+  for (const c of CONTROLS) {
+    out += `<div class="control"><label for="slider-${c.key}">${c.label} (${c.unit})</label><div class="control-inputs">`
+      + `<input class="slider" type="range" id="slider-${c.key}" min="${fixed(c.min, c.decimals)}" max="${fixed(c.max, c.decimals)}" step="${fixed(c.step, c.decimals)}" data-control="${c.key}">`
+      + `<input class="number" type="text" inputmode="decimal" autocomplete="off" spellcheck="false" size="6" data-control="${c.key}" aria-label="${c.label}, exact value in ${c.spoken}">`
+      + `<span class="unit" aria-hidden="true">${c.unit}</span></div></div>`;
+  }
+  out += '</fieldset><div class="presets" role="group" aria-label="Presets">';
+  for (const [key, label] of PRESETS) out += `<button type="button" class="preset" data-preset="${key}" aria-pressed="false">${label}</button>`;
+  out += '<button type="button" class="preset reset" data-preset="reset">Reset</button></div></div><div class="plots">';
+  PLOTS.forEach((plot, p) => {
+    out += `<figure class="plot-figure" data-plot="${plot.key}"><figcaption class="plot-title" id="caption-${plot.key}">${plot.title}</figcaption>`
+      + `<svg class="plot plot-${plot.key}" viewBox="0 0 320 320" role="img" aria-labelledby="caption-${plot.key}" aria-describedby="description-${plot.key}">`;
+    for (const m of plotMarks[p]) out += `<${m.tag} class="${m.cls}" data-key="${m.key}"></${m.tag}>`;
+    out += `</svg>${p === 0 ? MOTION : ''}<ul class="legend">`;
+    for (const [cls, label, swatch] of plot.legend) {
+      out += `<li><svg class="swatch" viewBox="0 0 24 12" aria-hidden="true">${SWATCHES[swatch](cls)}</svg><span>${label}</span></li>`;
+    }
+    out += `</ul><p class="visually-hidden" id="description-${plot.key}"></p></figure>`;
+  });
+  out += '</div></div><div class="readouts"><table class="jacobian"><caption>Jacobian J (m/rad)</caption>'
+    + '<thead><tr><td></td><th scope="col">∂/∂q₁</th><th scope="col">∂/∂q₂</th></tr></thead><tbody>';
+  ['x', 'y'].forEach((label, row) => {
+    out += `<tr><th scope="row">${label}</th><td data-cell="${row}0"></td><td data-cell="${row}1"></td></tr>`;
+  });
+  out += '</tbody></table><dl class="values">';
+  for (const [key, label, unit] of READOUTS) {
+    out += `<div class="value-item"><dt>${label}</dt><dd><span class="value" data-readout="${key}"></span>${unit ? `<span class="unit">${unit}</span>` : ''}</dd></div>`;
+  }
+  return `${out}</dl></div><p class="status"></p><div class="visually-hidden" aria-live="polite" data-role="announcement"></div>`;
 }
 
 class BaselineArm extends HTMLElement {
@@ -322,45 +590,50 @@ class BaselineArm extends HTMLElement {
     const root = this.attachShadow({ mode: 'open' });
     const doc = this.ownerDocument;
     for (const path of ['../css/marks.css', '../css/widget.css']) {
-      root.append(attrs(doc.createElement('link'), { rel: 'stylesheet', href: new URL(path, import.meta.url).href }));
+      const link = doc.createElement('link');
+      link.rel = 'stylesheet';
+      link.href = new URL(path, import.meta.url).href;
+      root.append(link);
     }
     this.values = DEFAULTS.slice();
+    this.fraction = 0;
     this.texts = [];
     this.cache = [];
     this.announced = '';
     this.pending = '';
-    this.timer = undefined;
-    this.build(doc, root);
+    this.shownTime = '';
+    const widget = doc.createElement('div');
+    widget.className = 'widget';
+    widget.setAttribute('part', 'widget');
+    root.append(widget);
+    const first = analyse(this.values, 0);
+    widget.innerHTML = markup(scenes(first, 0).map(([, marks]) => marks));
+    this.find(widget);
+    this.listen();
     this.syncInputs();
-    this.render(false, false);
+    this.apply(first);
     this.notice.setAttribute('hidden', '');
   }
 
-  build(doc, root) {
-    const widget = attrs(el(doc, 'div', 'widget'), { part: 'widget' });
-    root.append(widget);
-    this.notice = attrs(el(doc, 'p', 'notice'), { role: 'status', hidden: '' });
-    const layout = el(doc, 'div', 'layout');
-    const panel = el(doc, 'div', 'panel');
-    const fieldset = el(doc, 'fieldset', 'controls');
-    fieldset.append(el(doc, 'legend', '', 'Joint angles, rates and step'));
-    this.sliders = [];
-    this.numbers = [];
+  find(widget) {
+    const all = (selector) => [...widget.querySelectorAll(selector)];
+    this.notice = widget.querySelector('.notice');
+    this.sliders = all('input.slider');
+    this.numbers = all('input.number');
+    this.presetButtons = PRESETS.map(([key]) => widget.querySelector(`button[data-preset="${key}"]`));
+    this.reset = widget.querySelector('button[data-preset="reset"]');
+    this.nodes = [...all('td[data-cell]'), ...all('span[data-readout]'), widget.querySelector('.status'),
+      ...PLOTS.map((plot) => widget.querySelector(`#description-${plot.key}`))];
+    this.marks = PLOTS.map((plot) => all(`svg.plot-${plot.key} [data-key]`));
+    this.live = widget.querySelector('[data-role="announcement"]');
+    this.scrub = widget.querySelector('.motion-scrub');
+    this.time = widget.querySelector('.motion-time');
+    this.play = widget.querySelector('.motion-play');
+  }
+
+  listen() {
     CONTROLS.forEach((c, index) => {
-      const row = el(doc, 'div', 'control');
-      row.append(attrs(el(doc, 'label', '', `${c.label} (${c.unit})`), { for: `slider-${c.key}` }));
-      const inputs = el(doc, 'div', 'control-inputs');
-      const slider = attrs(el(doc, 'input', 'slider'), {
-        type: 'range', id: `slider-${c.key}`, min: fixed(c.min, c.decimals), max: fixed(c.max, c.decimals),
-        step: fixed(c.step, c.decimals), 'data-control': c.key,
-      });
-      const number = attrs(el(doc, 'input', 'number'), {
-        type: 'text', inputmode: 'decimal', autocomplete: 'off', spellcheck: 'false', size: '6',
-        'data-control': c.key, 'aria-label': `${c.label}, exact value in ${c.spoken}`,
-      });
-      inputs.append(slider, number, attrs(el(doc, 'span', 'unit', c.unit), { 'aria-hidden': 'true' }));
-      row.append(inputs);
-      fieldset.append(row);
+      const slider = this.sliders[index], number = this.numbers[index];
       slider.addEventListener('input', () => {
         this.set(index, slider.valueAsNumber);
         number.value = formatControl(c, this.values[index]);
@@ -374,88 +647,32 @@ class BaselineArm extends HTMLElement {
         number.value = formatControl(c, this.values[index]);
         this.render(true);
       });
-      this.sliders.push(slider);
-      this.numbers.push(number);
     });
-    const presets = attrs(el(doc, 'div', 'presets'), { role: 'group', 'aria-label': 'Presets' });
-    this.presetButtons = PRESETS.map(([key, label, values]) => {
-      const button = attrs(el(doc, 'button', 'preset', label), { type: 'button', 'data-preset': key, 'aria-pressed': 'false' });
-      button.addEventListener('click', () => this.setAll(values, true));
-      presets.append(button);
-      return button;
+    PRESETS.forEach(([, , values], index) => {
+      this.presetButtons[index].addEventListener('click', () => this.setAll(values, true));
     });
-    const reset = attrs(el(doc, 'button', 'preset reset', 'Reset'), { type: 'button', 'data-preset': 'reset' });
-    reset.addEventListener('click', () => this.setAll(DEFAULTS, true));
-    presets.append(reset);
-    panel.append(fieldset, presets);
-
-    const figures = el(doc, 'div', 'plots');
-    this.plots = PLOTS.map((plot, index) => {
-      const figure = attrs(el(doc, 'figure', 'plot-figure'), { 'data-plot': plot.key });
-      figure.append(attrs(el(doc, 'figcaption', 'plot-title', plot.title), { id: `caption-${plot.key}` }));
-      const canvas = doc.createElementNS(SVG, 'svg');
-      attrs(canvas, {
-        class: `plot plot-${plot.key}`, viewBox: '0 0 320 320', role: 'img',
-        'aria-labelledby': `caption-${plot.key}`, 'aria-describedby': `description-${plot.key}`,
-      });
-      const marks = MARKS[index].map(([tag, className, key, names]) => {
-        const mark = attrs(doc.createElementNS(SVG, tag), { class: className, 'data-key': key });
-        canvas.append(mark);
-        return { mark, names };
-      });
-      figure.append(canvas);
-      const legend = el(doc, 'ul', 'legend');
-      for (const [className, label, swatch] of plot.legend) {
-        const item = doc.createElement('li');
-        const icon = attrs(doc.createElementNS(SVG, 'svg'), { class: 'swatch', viewBox: '0 0 24 12', 'aria-hidden': 'true' });
-        const [tag, shape] = SWATCHES[swatch];
-        icon.append(attrs(doc.createElementNS(SVG, tag), { class: className, ...shape }));
-        item.append(icon, el(doc, 'span', '', label));
-        legend.append(item);
-      }
-      const description = attrs(el(doc, 'p', 'visually-hidden', ''), { id: `description-${plot.key}` });
-      figure.append(legend, description);
-      figures.append(figure);
-      return { marks, description };
+    this.reset.addEventListener('click', () => this.setAll(DEFAULTS, true));
+    this.scrub.addEventListener('input', () => {
+      this.playing = false;
+      this.fraction = Math.min(Math.max(this.scrub.valueAsNumber || 0, 0), 1);
+      this.render(false);
     });
-    layout.append(panel, figures);
-
-    const readouts = el(doc, 'div', 'readouts');
-    const table = el(doc, 'table', 'jacobian');
-    table.append(el(doc, 'caption', '', 'Jacobian J (m/rad)'));
-    const head = doc.createElement('thead');
-    const headRow = doc.createElement('tr');
-    headRow.append(el(doc, 'td', '', ''));
-    for (const column of ['∂/∂q₁', '∂/∂q₂']) headRow.append(attrs(el(doc, 'th', '', column), { scope: 'col' }));
-    head.append(headRow);
-    const body = doc.createElement('tbody');
-    this.cells = [];
-    ['x', 'y'].forEach((name, r) => {
-      const row = doc.createElement('tr');
-      row.append(attrs(el(doc, 'th', '', name), { scope: 'row' }));
-      for (let c = 0; c < 2; c += 1) {
-        const cell = attrs(el(doc, 'td', '', ''), { 'data-cell': `${r}${c}` });
-        row.append(cell);
-        this.cells.push(cell);
-      }
-      body.append(row);
+    this.play.addEventListener('click', () => {
+      this.playing = !this.playing;
+      this.play.textContent = this.playing ? 'Pause' : 'Play';
+      const from = this.fraction >= 1 ? 0 : this.fraction;
+      let started;
+      const tick = (now) => {
+        if (!this.playing) return;
+        started ??= now;
+        this.fraction = Math.min(from + (now - started) / 2000, 1);
+        this.scrub.value = String(this.fraction);
+        this.render(false);
+        if (this.fraction < 1) requestAnimationFrame(tick);
+        else { this.playing = false; this.play.textContent = 'Play'; }
+      };
+      if (this.playing) requestAnimationFrame(tick);
     });
-    table.append(head, body);
-    const list = el(doc, 'dl', 'values');
-    this.readoutNodes = READOUTS.map(([key, label, unit]) => {
-      const item = el(doc, 'div', 'value-item');
-      const definition = doc.createElement('dd');
-      const value = attrs(el(doc, 'span', 'value', ''), { 'data-readout': key });
-      definition.append(value);
-      if (unit) definition.append(el(doc, 'span', 'unit', unit));
-      item.append(el(doc, 'dt', '', label), definition);
-      list.append(item);
-      return value;
-    });
-    readouts.append(table, list);
-    this.status = el(doc, 'p', 'status', '');
-    this.live = attrs(el(doc, 'div', 'visually-hidden', ''), { 'aria-live': 'polite', 'data-role': 'announcement' });
-    widget.append(this.notice, layout, readouts, this.status, this.live);
   }
 
   set(index, value) {
@@ -500,52 +717,10 @@ class BaselineArm extends HTMLElement {
     this.notice.setAttribute('hidden', '');
   }
 
-  text(index, node, text) {
-    if (this.texts[index] !== text) {
-      node.textContent = text;
-      this.texts[index] = text;
-    }
-  }
-
-  /** Computes the state and writes only what changed; then, like the widget, schedules the
+  /** Computes the state and writes what changed; then, like the widget, schedules the
    * live-region announcement and tells the page about a reader's change. */
-  render(fromReader, announce = true) {
-    const s = analyse(this.values);
-    const texts = [
-      fixed(s.col0[0], 3), fixed(s.col1[0], 3), fixed(s.col0[1], 3), fixed(s.col1[1], 3),
-      ...readoutTexts(s), statusSentence(s),
-    ];
-    const nodes = [...this.cells, ...this.readoutNodes, this.status];
-    texts.forEach((text, index) => this.text(index, nodes[index], text));
-    [armPlot(s), velocityPlot(s)].forEach(([description, marks], p) => {
-      this.text(nodes.length + p, this.plots[p].description, description);
-      const cache = (this.cache[p] ??= []);
-      marks.forEach(([values, text, visible], m) => {
-        const { mark, names } = this.plots[p].marks[m];
-        const last = (cache[m] ??= { values: [], text: '', visible: undefined });
-        values.forEach((value, a) => {
-          if (last.values[a] !== value) {
-            mark.setAttribute(names[a], value);
-            last.values[a] = value;
-          }
-        });
-        if (last.text !== text) {
-          mark.textContent = text;
-          last.text = text;
-        }
-        if (last.visible !== visible) {
-          if (visible) mark.removeAttribute('visibility');
-          else mark.setAttribute('visibility', 'hidden');
-          last.visible = visible;
-        }
-      });
-    });
-    const matching = PRESETS.find(([, , values]) => values.every((v, i) => v === this.values[i]));
-    this.presetButtons.forEach((button, index) => {
-      button.setAttribute('aria-pressed', matching === PRESETS[index] ? 'true' : 'false');
-    });
-    this.pending = `Tip velocity ${pair(s.velocity, 3)} metres per second, speed ${fixed(len(s.velocity), 3)}, rank ${s.rank1 ? '1 of 2' : '2 of 2'}.`;
-    if (!announce) return;
+  render(fromReader) {
+    this.apply(analyse(this.values, this.fraction));
     clearTimeout(this.timer);
     this.timer = setTimeout(() => {
       if (this.pending !== this.announced) {
@@ -555,6 +730,53 @@ class BaselineArm extends HTMLElement {
     }, 700);
     if (fromReader) {
       this.dispatchEvent(new CustomEvent('change', { bubbles: true, composed: true, detail: this.state }));
+    }
+  }
+
+  apply(s) {
+    const plots = scenes(s, this.fraction);
+    const texts = [
+      fixed(s.col0[0], 3), fixed(s.col1[0], 3), fixed(s.col0[1], 3), fixed(s.col1[1], 3),
+      ...readoutTexts(s), statusSentence(s), ...plots.map(([description]) => description),
+    ];
+    texts.forEach((text, index) => {
+      if (this.texts[index] !== text) {
+        this.nodes[index].textContent = text;
+        this.texts[index] = text;
+      }
+    });
+    plots.forEach(([, marks], p) => {
+      const cache = (this.cache[p] ??= []);
+      marks.forEach((m, index) => {
+        const element = this.marks[p][index];
+        const last = (cache[index] ??= { values: [], text: '', visible: undefined });
+        m.attrs.forEach(([name, value], a) => {
+          if (last.values[a] !== value) {
+            element.setAttribute(name, value);
+            last.values[a] = value;
+          }
+        });
+        if (last.text !== m.text) {
+          element.textContent = m.text;
+          last.text = m.text;
+        }
+        if (last.visible !== m.visible) {
+          if (m.visible) element.removeAttribute('visibility');
+          else element.setAttribute('visibility', 'hidden');
+          last.visible = m.visible;
+        }
+      });
+    });
+    const matching = PRESETS.find(([, , values]) => values.every((v, i) => v === this.values[i]));
+    this.presetButtons.forEach((button, index) => {
+      button.setAttribute('aria-pressed', matching === PRESETS[index] ? 'true' : 'false');
+    });
+    this.pending = `Tip velocity ${pair(s.velocity, 3)} metres per second, speed ${fixed(len(s.velocity), 3)}, rank ${s.rank1 ? '1 of 2' : '2 of 2'}.`;
+    const time = `${fixed(this.fraction * s.values[4], 2)} s of ${fixed(s.values[4], 2)} s`;
+    if (time !== this.shownTime) {
+      this.time.textContent = time;
+      this.scrub.setAttribute('aria-valuetext', time);
+      this.shownTime = time;
     }
   }
 }
