@@ -48,7 +48,11 @@ function styleShadowRoot(root) {
 }
 // standalone: end
 
-const STATE_ATTRIBUTES = ['preset', 'q1', 'q2', 'rate1', 'rate2', 'dt'];
+// The interactions' state (link lengths, damping, target, requested velocity)
+// is read from attributes too, when its `interactions` are on.
+const STATE_ATTRIBUTES = [
+  'preset', 'q1', 'q2', 'rate1', 'rate2', 'dt', 'l1', 'l2', 'damping', 'tx', 'ty', 'vx', 'vy',
+];
 
 let compiled;
 let instances = 0;

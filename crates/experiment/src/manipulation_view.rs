@@ -136,7 +136,7 @@ pub fn manipulation_scene(full: &Analysis) -> ManipulationScene {
             _ => "counter-clockwise (q₂ > 0)",
         }
     };
-    let none = || "none".to_owned();
+    let none = || "none yet".to_owned();
     let request = analysis.request;
     let exact_text = match request {
         Some((_, resolved)) => match resolved.solution.exact {
@@ -146,38 +146,44 @@ pub fn manipulation_scene(full: &Analysis) -> ManipulationScene {
         None => none(),
     };
     let arm = state.arm();
+    // Without a request the rate readouts say so, with no unit beside the words.
+    let unit_if = |unit: &'static str| if request.is_some() { unit } else { "" };
+    let exact_unit = match request {
+        Some((_, resolved)) if resolved.solution.exact.is_some() => "rad/s",
+        _ => "",
+    };
     let readouts = vec![
         readout("elbow-bend", "Elbow bend", bend.to_owned(), ""),
         readout(
             "request",
             "Requested velocity v",
             request.map_or_else(none, |(v, _)| pair(v, 3)),
-            "m/s",
+            unit_if("m/s"),
         ),
-        readout("rates-exact", "Exact rates J⁻¹v", exact_text, "rad/s"),
+        readout("rates-exact", "Exact rates J⁻¹v", exact_text, exact_unit),
         readout(
             "rates-pinv",
             "Pseudoinverse rates J⁺v",
             request.map_or_else(none, |(_, r)| pair(r.solution.pseudoinverse, 3)),
-            "rad/s",
+            unit_if("rad/s"),
         ),
         readout(
             "rates-damped",
             "Damped least-squares rates",
             request.map_or_else(none, |(_, r)| pair(r.solution.damped, 3)),
-            "rad/s",
+            unit_if("rad/s"),
         ),
         readout(
             "rates-applied",
             "Rates set on the sliders",
             request.map_or_else(none, |(_, r)| pair(r.applied, 3)),
-            "rad/s",
+            unit_if("rad/s"),
         ),
         readout(
             "unreachable",
             "Unreachable part of v",
             request.map_or_else(none, |(_, r)| pair(r.solution.unreachable_part, 3)),
-            "m/s",
+            unit_if("m/s"),
         ),
         readout("target", "Target", pair(state.target(), 3), "m"),
         readout(
@@ -194,7 +200,7 @@ pub fn manipulation_scene(full: &Analysis) -> ManipulationScene {
         ),
         readout(
             "joint-gradient",
-            "Joint gradient ∇_qℓ = Jᵀ∇ₚℓ",
+            "Joint-space gradient Jᵀ∇ₚℓ",
             pair(gradient.joint_gradient, 3),
             "m²/rad",
         ),
@@ -206,19 +212,19 @@ pub fn manipulation_scene(full: &Analysis) -> ManipulationScene {
         ),
         readout(
             "loss-rate-joints",
-            "Loss rate ∇_qℓ · q̇",
+            "Loss rate (Jᵀ∇ₚℓ) · q̇",
             fixed(gradient.loss_rate_from_joints, 3),
             "m²/s",
         ),
         readout(
             "reach-range",
-            "The tip reaches",
+            "Distance of the tip from the shoulder",
             format!(
                 "{} to {}",
                 fixed(analysis.inner_reach, 2),
                 fixed(arm.reach(), 2)
             ),
-            "m from the shoulder",
+            "m",
         ),
         readout(
             "folded-tip",
@@ -293,12 +299,28 @@ pub fn manipulation_scene(full: &Analysis) -> ManipulationScene {
         }
     };
 
-    let gradient_note = format!(
+    let mut gradient_note = format!(
         "Drag the target ⊕ or focus it and press the arrow keys. The arrow at the tip is \
          ∇ₚℓ, pointing away from the target; “Step down the gradient” moves the angles by \
-         −η∇_qℓ with η = {} rad²/m².",
+         −η Jᵀ∇ₚℓ with η = {} rad²/m².",
         fixed(DESCENT_STEP, 1)
     );
+    let distance = state.target().length();
+    if distance > arm.reach() || distance < analysis.inner_reach {
+        // Out of reach the loss has a floor above zero, and descent ends at a
+        // singular pose pointing at the target, where Jᵀ∇ₚℓ vanishes.
+        let (gap, pose) = if distance > arm.reach() {
+            (distance - arm.reach(), "straight")
+        } else {
+            (analysis.inner_reach - distance, "folded")
+        };
+        gradient_note.push_str(&format!(
+            " The target is {} m from the shoulder, out of reach: the loss cannot fall below \
+             {} m², and descent ends with the arm {pose}.",
+            fixed(distance, 3),
+            fixed(0.5 * gap * gap, 3)
+        ));
+    }
     let lengths_note = if analysis.inner_reach == 0.0 {
         "With equal links the folded arm brings the tip back onto the shoulder.".to_owned()
     } else {

@@ -366,6 +366,19 @@ fn the_gradient_view_shows_the_lessons_figures() {
     assert_eq!(extra(&scene, "joint-gradient"), "(-1.000, 0.000)");
     assert_eq!(extra(&scene, "loss-rate-position"), "-0.500");
     assert_eq!(extra(&scene, "loss-rate-joints"), "-0.500");
+    // (1, 2) is √5 m out, beyond the 2 m reach: the loss has a floor of ½(√5 − 2)².
+    let note = &scene.manipulation.notes[2];
+    assert!(
+        note.contains(
+            "2.236 m from the shoulder, out of reach: the loss cannot fall below 0.028 m²"
+        ),
+        "{note}"
+    );
+    let reachable = scene_of(
+        &Controls::default(),
+        &drag_target(&all(), DVec2::new(0.5, 1.5)),
+    );
+    assert!(!reachable.manipulation.notes[2].contains("out of reach"));
     // ∇ₚℓ is drawn at the tip: from (1, 1) to (1, 0), straight down.
     let shaft = mark(&scene, "arm", "gradient-shaft");
     assert!(shaft.visible);

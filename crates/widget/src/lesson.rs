@@ -15,7 +15,7 @@ thread_local! {
 }
 
 /// Wires every `button[data-target]` (with `data-state` or
-/// `data-action="halve-dt"`) and every `form.answer-check[data-exercise]` on
+/// `data-action="halve-dt"`, and optionally `data-request`) and every `form.answer-check[data-exercise]` on
 /// the page. Safe to call more than once: the previous wiring is replaced.
 #[wasm_bindgen(js_name = wireLessonPage)]
 pub fn wire_lesson_page() -> Result<(), JsValue> {
@@ -40,6 +40,10 @@ pub fn wire_lesson_page() -> Result<(), JsValue> {
             let state = target.get_attribute("data-state");
             let halve = target.get_attribute("data-action").as_deref() == Some("halve-dt");
             set_host_state(&host, state.as_deref(), halve);
+            // `data-request="-1,0"` also asks for that tip velocity (m/s).
+            if let Some(request) = target.get_attribute("data-request") {
+                crate::manipulate::request_on_host(&host, &request);
+            }
         })?);
     }
     let forms = document.query_selector_all("form.answer-check[data-exercise]")?;
@@ -86,11 +90,11 @@ fn set_host_state(host: &Element, query: Option<&str>, halve_dt: bool) {
         let halved = controls.get(ControlId::Duration) / 2.0;
         controls = controls.with(ControlId::Duration, halved).0;
     }
-    let _ = js_sys::Reflect::set(
-        host,
-        &JsValue::from_str("state"),
-        &crate::state_object(&controls),
-    );
+    let object = crate::state_object(&controls);
+    if let Some(query) = query {
+        crate::manipulate::copy_query_keys(&object, query);
+    }
+    let _ = js_sys::Reflect::set(host, &JsValue::from_str("state"), &object);
     host.scroll_into_view();
 }
 

@@ -10,6 +10,7 @@ mod build;
 mod dom;
 mod embed;
 mod lesson;
+mod manipulate;
 mod motion;
 
 use std::cell::RefCell;
@@ -79,6 +80,8 @@ struct Inner {
     view_options: ViewOptions,
     /// The motion control under the arm plot, when the motion overlay is on.
     motion: Option<motion::MotionControl>,
+    /// The interactions' panels and handles, when an embedder turned any on.
+    hands: Option<manipulate::Hands>,
     frame_callback: Option<Closure<dyn FnMut()>>,
     announce_callback: Option<Closure<dyn FnMut()>>,
 }
@@ -155,9 +158,14 @@ impl Widget {
             query.push('&');
             query.push_str(&url_query);
         }
-        let (controls, notices) = Controls::from_query(&query);
+        let (controls, mut notices) = Controls::from_query(&query);
         let parts = parts_from_attributes(&host);
-        let view_options = ViewOptions::with_overlays(parts.overlays);
+        let mut view_options = ViewOptions::with_overlays(parts.overlays);
+        let (manipulation, manipulation_notices) = manipulate::initial_state(&host, &query);
+        notices.extend(manipulation_notices);
+        // A requested velocity from the attributes sets the rates from the start.
+        let (controls, manipulation) = experiment::manipulation::settle(&controls, &manipulation);
+        view_options.manipulation = manipulation;
         let scene = view_with(&controls, &view_options)
             .map_err(|error| JsValue::from_str(&error.to_string()))?;
         let container = html(&document, "div", "widget")?;
@@ -180,6 +188,7 @@ impl Widget {
             _height_reporter: embed::HeightReporter::start(&host)?,
             view_options,
             motion: None,
+            hands: None,
             frame_callback: None,
             announce_callback: None,
         }));
@@ -187,6 +196,7 @@ impl Widget {
         if parts.overlays.contains(Overlay::Motion) && parts.plots.contains(&"arm") {
             motion::attach(&inner, &container)?;
         }
+        manipulate::attach(&inner, &container)?;
         {
             let mut state = inner.borrow_mut();
             state.sync_inputs();
@@ -206,7 +216,17 @@ impl Widget {
     /// Bad values are reported in the widget's notice.
     #[wasm_bindgen(js_name = setQuery)]
     pub fn set_query(&self, query: &str) {
-        let (controls, notices) = Controls::from_query(query);
+        let (controls, mut notices) = Controls::from_query(query);
+        let interactions = self.inner.borrow().view_options.manipulation.interactions;
+        let pairs: Vec<(String, String)> = experiment::query_pairs(query).collect();
+        let (manipulation, manipulation_notices) = experiment::Manipulation::from_pairs(
+            interactions,
+            pairs
+                .iter()
+                .map(|(key, value)| (key.as_str(), value.as_str())),
+        );
+        notices.extend(manipulation_notices);
+        self.inner.borrow_mut().view_options.manipulation = manipulation;
         set_controls(&self.inner, controls, false);
         self.inner.borrow_mut().show_notices(&notices);
     }
@@ -214,7 +234,10 @@ impl Widget {
     /// The state as a plain object `{ q1, q2, rate1, rate2, dt }` (degrees,
     /// rad/s, s), the same object `change` events carry as `detail`.
     pub fn state(&self) -> JsValue {
-        state_object(&self.inner.borrow().controls)
+        let state = self.inner.borrow();
+        let object = state_object(&state.controls);
+        manipulate::extend_state_object(&object, &state.view_options.manipulation);
+        object
     }
 
     /// Sets any of `q1`, `q2`, `rate1`, `rate2`, `dt` from an object; missing
@@ -244,6 +267,12 @@ impl Widget {
             };
             controls = next;
             notices.extend(notice);
+        }
+        if value.is_object() {
+            let mut state = self.inner.borrow_mut();
+            let manipulation = state.view_options.manipulation;
+            state.view_options.manipulation =
+                manipulate::read_state_object(&value, manipulation, &mut notices);
         }
         set_controls(&self.inner, controls, false);
         self.inner.borrow_mut().show_notices(&notices);
@@ -286,7 +315,9 @@ fn state_object(controls: &Controls) -> JsValue {
 /// The host's state attributes as a query, preset first.
 fn attribute_query(host: &HtmlElement) -> String {
     let mut query = String::new();
-    let keys = std::iter::once("preset").chain(CONTROLS.iter().map(|spec| spec.key));
+    let keys = std::iter::once("preset")
+        .chain(CONTROLS.iter().map(|spec| spec.key))
+        .chain(manipulate::STATE_KEYS);
     for key in keys {
         if let Some(value) = host.get_attribute(key) {
             if !query.is_empty() {
@@ -454,6 +485,7 @@ fn render(inner: &Rc<RefCell<Inner>>) {
     let fire_change = {
         let mut state = inner.borrow_mut();
         state.frame_pending = false;
+        manipulate::settle(&mut state);
         match view_with(&state.controls, &state.view_options) {
             Ok(scene) => state.apply(&scene),
             Err(error) => state.show_error(&error.to_string()),
@@ -464,7 +496,9 @@ fn render(inner: &Rc<RefCell<Inner>>) {
     if fire_change {
         let (host, detail) = {
             let state = inner.borrow();
-            (state.host.clone(), state_object(&state.controls))
+            let detail = state_object(&state.controls);
+            manipulate::extend_state_object(&detail, &state.view_options.manipulation);
+            (state.host.clone(), detail)
         };
         let init = web_sys::CustomEventInit::new();
         init.set_bubbles(true);
@@ -564,6 +598,9 @@ impl Inner {
             let _ = button.set_attribute("aria-pressed", if pressed { "true" } else { "false" });
         }
         self.pending_announcement.clone_from(&scene.announcement);
+        if let Some(hands) = self.hands.as_mut() {
+            hands.apply(&scene.manipulation, &self.view_options.manipulation);
+        }
         let fraction = self.view_options.motion_fraction();
         if let Some(motion) = self.motion.as_mut() {
             motion.show_time(&self.controls, fraction);
