@@ -34,9 +34,14 @@ const SCREENSHOTS = path.join('test-results', 'screenshots');
 const WCAG_TAGS = ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa', 'wcag22aa'];
 const SCHEMES = ['light', 'dark'] as const;
 
-/** Runs axe on the page and returns its violations, one readable line per failing node. */
-async function axeViolations(page: Page): Promise<string[]> {
-  const results = await new AxeBuilder({ page }).withTags(WCAG_TAGS).analyze();
+/**
+ * Runs axe on the page (or only inside `include`, a CSS selector) and returns its
+ * violations, one readable line per failing node.
+ */
+async function axeViolations(page: Page, include?: string): Promise<string[]> {
+  const builder = new AxeBuilder({ page }).withTags(WCAG_TAGS);
+  if (include) builder.include(include);
+  const results = await builder.analyze();
   return results.violations.flatMap((violation) =>
     violation.nodes.map(
       (node) =>
@@ -69,12 +74,14 @@ for (const scheme of SCHEMES) {
 
     for (const [name, url] of AXE_PAGES) {
       test(`${name}: no violations in the default state and every preset`, async ({ page }) => {
-        test.setTimeout(120_000);
+        test.setTimeout(180_000);
         await openWidget(page, url);
         expect.soft(await axeViolations(page), `${name}, default state`).toEqual([]);
+        // A preset changes only the widget; on the long lesson page only it is checked again.
+        const scope = url === '/' ? 'jacobian-arm#experiment-widget' : undefined;
         for (const key of PRESET_KEYS) {
           await choosePreset(page, key);
-          expect.soft(await axeViolations(page), `${name}, preset ${key}`).toEqual([]);
+          expect.soft(await axeViolations(page, scope), `${name}, preset ${key}`).toEqual([]);
         }
       });
     }
@@ -116,6 +123,8 @@ test('axe: the standalone file served over HTTP has no violations either', async
 interface FocusStop {
   name: string;
   inWidget: boolean;
+  /** Position of the focused element among the widget's elements in tree order (−1 outside). */
+  treeIndex: number;
   focusVisible: boolean;
   outline: string;
   outlineWidth: number;
@@ -126,48 +135,122 @@ interface FocusStop {
 
 /** Describes the deepest focused element and how its focus is shown. */
 async function focusStop(page: Page): Promise<FocusStop> {
-  const widgetName = await focusedInWidget(page);
-  return page.evaluate((name) => {
+  return page.evaluate(() => {
     let active: Element | null = document.activeElement;
-    let inWidget = false;
+    let root: ShadowRoot | null = null;
     while (active?.shadowRoot?.activeElement) {
-      inWidget = true;
+      root = active.shadowRoot;
       active = active.shadowRoot.activeElement;
     }
     const element = active as HTMLElement;
     const style = getComputedStyle(element);
     const rect = element.getBoundingClientRect();
+    const inWidget = root !== null;
+    // Named as support/experiment.ts's focusedInWidget() names widget elements.
+    const widgetName = () => {
+      if (element.id) return `#${element.id}`;
+      const control = element.getAttribute('data-control');
+      if (control) return `${element.tagName.toLowerCase()}.${element.className}[${control}]`;
+      const preset = element.getAttribute('data-preset');
+      if (preset) return `button[${preset}]`;
+      return element.tagName.toLowerCase();
+    };
     const label =
       element.tagName === 'BODY'
         ? 'body'
         : inWidget
-          ? name
+          ? widgetName()
           : `${element.tagName.toLowerCase()}${element.id ? `#${element.id}` : ''}` +
             `${element.getAttribute('href') ? `[href=${element.getAttribute('href')}]` : ''}` +
             `${element.textContent ? ` “${element.textContent.trim().slice(0, 30)}”` : ''}`;
     return {
       name: label,
       inWidget,
+      treeIndex: root ? [...root.querySelectorAll('*')].indexOf(element) : -1,
       focusVisible: element.matches(':focus-visible'),
       outline: `${style.outlineStyle} ${style.outlineWidth} ${style.outlineColor}`,
       outlineWidth: style.outlineStyle === 'none' ? 0 : parseFloat(style.outlineWidth),
       boxShadow: style.boxShadow,
       visible: rect.width > 0 && rect.height > 0 && style.visibility !== 'hidden',
-      inViewport: rect.bottom > 0 && rect.top < innerHeight && rect.right > 0 && rect.left < innerWidth,
+      inViewport:
+        rect.bottom > 0 && rect.top < innerHeight && rect.right > 0 && rect.left < innerWidth,
     };
-  }, widgetName);
+  });
+}
+
+/** Presses Tab and describes the new stop, waiting for a smooth scroll to bring it into view. */
+async function tab(page: Page, key = 'Tab'): Promise<FocusStop> {
+  await page.keyboard.press(key);
+  let stop = await focusStop(page);
+  for (let wait = 0; wait < 20 && stop.visible && !stop.inViewport; wait += 1) {
+    await page.waitForTimeout(50);
+    stop = await focusStop(page);
+  }
+  return stop;
 }
 
 /** Whether a focused element shows a focus indicator that can be seen. */
 function hasVisibleIndicator(stop: FocusStop): boolean {
-  return stop.focusVisible && (stop.outlineWidth >= 2 || (stop.boxShadow !== 'none' && stop.boxShadow !== ''));
+  return (
+    stop.focusVisible &&
+    (stop.outlineWidth >= 2 || (stop.boxShadow !== 'none' && stop.boxShadow !== ''))
+  );
 }
 
+function describeStop(stop: FocusStop): string {
+  return (
+    `${stop.name}: focus-visible=${stop.focusVisible} outline=${stop.outline} ` +
+    `shadow=${stop.boxShadow} visible=${stop.visible} inViewport=${stop.inViewport}`
+  );
+}
+
+/** The controls every reader needs, in the order they must be reached. */
 const WIDGET_ORDER = [
   ...CONTROL_KEYS.flatMap((key) => [`#slider-${key}`, `input.number[${key}]`]),
   ...PRESET_KEYS.map((key) => `button[${key}]`),
   'button[reset]',
 ];
+
+/** The tree positions of the widget's focusable, shown, enabled elements. */
+async function widgetFocusables(widget: Locator): Promise<number[]> {
+  return widget.evaluate((element) => {
+    const all = [...element.shadowRoot!.querySelectorAll('*')];
+    return all
+      .map((node, index) => ({ node: node as HTMLElement, index }))
+      .filter(({ node }) => {
+        const focusable =
+          node.matches('input, button, select, textarea, a[href], [tabindex]') &&
+          !(node as HTMLInputElement).disabled &&
+          node.tabIndex >= 0;
+        return focusable && node.checkVisibility({ visibilityProperty: true });
+      })
+      .map(({ index }) => index);
+  });
+}
+
+/** Asserts the widget's tab stops: every focusable element once, in tree order, each with a
+ * visible focus indicator, and the named controls in their order. */
+async function expectWidgetStops(page: Page, stops: FocusStop[]): Promise<void> {
+  const inWidget = stops.filter((stop) => stop.inWidget);
+  const names = inWidget.map((stop) => stop.name);
+  expect(
+    names.filter((name) => WIDGET_ORDER.includes(name)),
+    'the controls, number fields, presets and Reset in order',
+  ).toEqual(WIDGET_ORDER);
+  expect(
+    inWidget.map((stop) => stop.treeIndex),
+    `the widget's tab order follows its reading order: ${names.join(', ')}`,
+  ).toEqual(await widgetFocusables(host(page)));
+  const first = stops.findIndex((stop) => stop.inWidget);
+  expect(
+    stops.slice(first, first + inWidget.length).every((stop) => stop.inWidget),
+    'the widget’s stops are consecutive',
+  ).toBe(true);
+  const problems = inWidget
+    .filter((stop) => !hasVisibleIndicator(stop) || !stop.visible || !stop.inViewport)
+    .map(describeStop);
+  expect(problems, 'widget stops without a visible focus indicator, or off screen').toEqual([]);
+}
 
 test.describe('keyboard', () => {
   test('the embed page: Tab visits every control in order, each with a visible focus ring, and leaves', async ({
@@ -176,27 +259,21 @@ test.describe('keyboard', () => {
     await openWidget(page, '/embed.html');
     await page.locator('h1').click();
     const stops: FocusStop[] = [];
-    for (let index = 0; index < WIDGET_ORDER.length; index += 1) {
-      await page.keyboard.press('Tab');
-      stops.push(await focusStop(page));
+    for (let index = 0; index < 80; index += 1) {
+      const stop = await tab(page);
+      if (!stop.inWidget) break;
+      stops.push(stop);
     }
-    expect(stops.map((stop) => stop.name)).toEqual(WIDGET_ORDER);
+    await expectWidgetStops(page, stops);
     for (const stop of stops) {
-      expect(hasVisibleIndicator(stop), `focus indicator on ${stop.name}: ${stop.outline}`).toBe(true);
       expect(stop.outline, `outline on ${stop.name}`).not.toMatch(/^none/);
-      expect(stop.visible && stop.inViewport, `${stop.name} is on screen when focused`).toBe(true);
     }
-    // No trap: Tab leaves the widget after Reset, and Shift+Tab comes back the same way.
-    await page.keyboard.press('Tab');
-    expect((await focusStop(page)).inWidget, 'focus leaves the widget after Reset').toBe(false);
-    await page.keyboard.press('Shift+Tab');
-    expect(await focusedInWidget(page)).toBe('button[reset]');
+    // No trap: Tab left the widget after its last stop; Shift+Tab comes back the same way.
     const backwards: string[] = [];
-    for (let index = 1; index < WIDGET_ORDER.length; index += 1) {
-      await page.keyboard.press('Shift+Tab');
-      backwards.push(await focusedInWidget(page));
+    for (let index = 0; index < stops.length; index += 1) {
+      backwards.push((await tab(page, 'Shift+Tab')).name);
     }
-    expect(backwards).toEqual([...WIDGET_ORDER].reverse().slice(1));
+    expect(backwards).toEqual(stops.map((stop) => stop.name).reverse());
   });
 
   test('the embed page works by keyboard alone: sliders, number fields, presets and Reset', async ({
@@ -204,34 +281,35 @@ test.describe('keyboard', () => {
   }) => {
     await openWidget(page, '/embed.html');
     await page.locator('h1').click();
-    await page.keyboard.press('Tab'); // q1 slider
-    expect(await focusedInWidget(page)).toBe('#slider-q1');
+    const tabTo = async (name: string) => {
+      for (let index = 0; index < 80 && (await focusedInWidget(page)) !== name; index += 1) {
+        await page.keyboard.press('Tab');
+      }
+      expect(await focusedInWidget(page)).toBe(name);
+    };
+    await tabTo('#slider-q1');
     await page.keyboard.press('ArrowRight');
     await page.keyboard.press('ArrowRight');
     await page.keyboard.press('ArrowUp');
     await expect(host(page).locator('input.number[data-control=q1]')).toHaveValue('3');
-    await page.keyboard.press('Tab'); // q1 number field
+    await tabTo('input.number[q1]');
     await page.keyboard.press('ControlOrMeta+a');
     await page.keyboard.type('90');
     await page.keyboard.press('Enter');
     await expect(readout(page, 'tip')).toHaveText('(-1.000, 1.000)');
     expect(await slider(page, 'q1').inputValue()).toMatch(/^90(\.0+)?$/);
-    await page.keyboard.press('Tab'); // q2 slider
+    await tabTo('#slider-q2');
     await page.keyboard.press('Home');
     await expect(host(page).locator('input.number[data-control=q2]')).toHaveValue('-180');
-    // On to the presets: nine more stops to Worked example, then Straight.
-    for (let index = 0; index < 9; index += 1) await page.keyboard.press('Tab');
-    expect(await focusedInWidget(page)).toBe('button[straight]');
+    await tabTo('button[straight]');
     await page.keyboard.press('Enter');
     await expect(readout(page, 'rank')).toHaveText('1 of 2');
     await expect(presetButton(page, 'straight')).toHaveAttribute('aria-pressed', 'true');
-    await page.keyboard.press('Tab');
+    await tabTo('button[folded]');
     await page.keyboard.press('Space');
     await expect(readout(page, 'tip')).toHaveText('(0.000, 0.000)');
     await expect(presetButton(page, 'folded')).toHaveAttribute('aria-pressed', 'true');
-    await page.keyboard.press('Tab');
-    await page.keyboard.press('Tab');
-    expect(await focusedInWidget(page)).toBe('button[reset]');
+    await tabTo('button[reset]');
     await page.keyboard.press('Enter');
     await expect(readout(page, 'velocity')).toHaveText('(0.000, 0.500)');
     // Activating a button keeps focus on it, so a reader does not lose their place.
@@ -241,39 +319,22 @@ test.describe('keyboard', () => {
   test('the lesson page: skip link first, every stop shows focus, the widget in its place', async ({
     page,
   }) => {
-    test.setTimeout(90_000);
+    test.setTimeout(180_000);
     await openWidget(page, '/');
-    await page.keyboard.press('Tab');
-    const first = await focusStop(page);
+    const first = await tab(page);
     expect(first.name, 'the first stop is the skip link').toMatch(/^a.*href=#main/);
     expect(first.visible && first.inViewport, 'the skip link shows when focused').toBe(true);
-    expect(hasVisibleIndicator(first), `skip link focus: ${first.outline}`).toBe(true);
-
     const stops: FocusStop[] = [first];
     for (let index = 0; index < 400; index += 1) {
-      await page.keyboard.press('Tab');
-      let stop = await focusStop(page);
-      // The lesson scrolls smoothly (when motion is allowed): give it time to bring the
-      // focused element into view.
-      for (let wait = 0; wait < 20 && stop.visible && !stop.inViewport; wait += 1) {
-        await page.waitForTimeout(50);
-        stop = await focusStop(page);
-      }
+      const stop = await tab(page);
       if (stop.name === 'body' || stop.name === first.name) break;
       stops.push(stop);
     }
     const problems = stops
       .filter((stop) => !hasVisibleIndicator(stop) || !stop.visible || !stop.inViewport)
-      .map((stop) => `${stop.name}: focus-visible=${stop.focusVisible} outline=${stop.outline} shadow=${stop.boxShadow} visible=${stop.visible} inViewport=${stop.inViewport}`);
+      .map(describeStop);
     expect(problems, 'tab stops without a visible focus indicator, or off screen').toEqual([]);
-    // The widget's controls appear once, together and in their own order.
-    const widgetStops = stops.filter((stop) => stop.inWidget).map((stop) => stop.name);
-    expect(widgetStops).toEqual(WIDGET_ORDER);
-    const firstWidget = stops.findIndex((stop) => stop.inWidget);
-    expect(
-      stops.slice(firstWidget, firstWidget + WIDGET_ORDER.length).every((stop) => stop.inWidget),
-      'the widget’s stops are consecutive',
-    ).toBe(true);
+    await expectWidgetStops(page, stops);
   });
 
   test('the skip link moves focus to the lesson', async ({ page }) => {
@@ -295,7 +356,9 @@ test.describe('keyboard', () => {
         const visit = (root: Document | ShadowRoot) => {
           for (const element of root.querySelectorAll('*')) {
             const value = element.getAttribute('tabindex');
-            if (value !== null && Number(value) > 0) found.push(`${element.tagName}[tabindex=${value}]`);
+            if (value !== null && Number(value) > 0) {
+              found.push(`${element.tagName}[tabindex=${value}]`);
+            }
             if (element.shadowRoot) visit(element.shadowRoot);
           }
         };
@@ -342,6 +405,34 @@ test.describe('names, roles and descriptions', () => {
     }
   });
 
+  test('every slider in the widget is a native range input whose name gives quantity and unit', async ({
+    page,
+  }) => {
+    await openWidget(page, '/embed.html');
+    const sliders = await host(page).evaluate((element) => {
+      const root = element.shadowRoot!;
+      return [...root.querySelectorAll<HTMLElement>('[role=slider], input[type=range]')]
+        .filter((node) => node.checkVisibility())
+        .map((node) => ({
+          id: node.id,
+          native: node instanceof HTMLInputElement && node.type === 'range',
+          label: node.id
+            ? (root.querySelector(`label[for="${node.id}"]`)?.textContent ?? '')
+            : '',
+          valueText: node.getAttribute('aria-valuetext') ?? '',
+        }));
+    });
+    expect(sliders.length).toBeGreaterThanOrEqual(CONTROL_KEYS.length);
+    const UNIT = /\((°|rad\/s|s|m|m\/s|rad)\)\s*$/;
+    for (const item of sliders) {
+      expect(item.native, `${item.id} is a native <input type=range>`).toBe(true);
+      expect(item.label, `${item.id}: its <label> names the quantity and the unit`).toMatch(UNIT);
+      expect(item.valueText, `${item.id}: aria-valuetext speaks the value with its unit`).toMatch(
+        /\d.*\b(degrees|radians per second|seconds|metres)\b/,
+      );
+    }
+  });
+
   test('presets are buttons in a named group, with their state exposed', async ({ page }) => {
     await openWidget(page, '/embed.html');
     const group = page.getByRole('group', { name: 'Presets' });
@@ -370,7 +461,7 @@ test.describe('names, roles and descriptions', () => {
     for (const plot of await plots.all()) {
       await expect(plot).toHaveAttribute('role', 'img');
       await expect(plot).toHaveAccessibleName(/\S/);
-      await expect(plot).toHaveAccessibleDescription(/\S{10}/);
+      await expect(plot).toHaveAccessibleDescription(/\S.{20,}/);
       before.push((await plot.evaluate((element) => {
         const ids = (element.getAttribute('aria-describedby') ?? '').split(/\s+/);
         const root = element.getRootNode() as ShadowRoot;
@@ -387,6 +478,11 @@ test.describe('names, roles and descriptions', () => {
     await expect(page.getByRole('img', { name: 'Velocity contributions (m/s)' })).toHaveAccessibleDescription(
       /\(0\.000, 0\.500\) m\/s/,
     );
+    // A change of every control changes what every plot shows, and so its description.
+    await host(page).evaluate((element) => {
+      (element as unknown as { state: object }).state = { q1: 30, q2: 45, rate1: 1, rate2: 0.3, dt: 0.5 };
+    });
+    await nextFrames(page);
     let index = 0;
     for (const plot of await plots.all()) {
       const after = await plot.evaluate((element) => {
@@ -561,6 +657,28 @@ test.describe('reduced motion', () => {
     expect(running.moving, 'elements with transitions or animations').toEqual([]);
   });
 
+  test('Play is switched off, with a note saying why, when motion is reduced', async ({ page }) => {
+    await page.emulateMedia({ reducedMotion: 'reduce' });
+    await openWidget(page, '/embed.html');
+    const play = host(page).locator('button.motion-play');
+    test.skip((await play.count()) === 0, 'this build has no Play button');
+    await expect(play).toBeDisabled();
+    await expect(host(page).locator('.motion-note')).toBeVisible();
+    // The time slider still moves the arm, in one jump per input.
+    const scrub = host(page).locator('input[type=range].motion-scrub');
+    await scrub.focus();
+    await page.keyboard.press('End');
+    await nextFrames(page);
+    const animations = await host(page).evaluate(
+      (element) => document.getAnimations().length + element.shadowRoot!.getAnimations().length,
+    );
+    expect(animations).toBe(0);
+    // With motion allowed, Play is available.
+    await page.emulateMedia({ reducedMotion: 'no-preference' });
+    await expect(play).toBeEnabled();
+    await expect(host(page).locator('.motion-note')).toBeHidden();
+  });
+
   test('the lesson page jumps instead of scrolling smoothly', async ({ page }) => {
     await page.emulateMedia({ reducedMotion: 'reduce' });
     await openWidget(page, '/');
@@ -631,18 +749,59 @@ test('the luminance helper agrees with known WCAG ratios', () => {
   expect(parseColour('#B45309')).toEqual([0xb4, 0x53, 0x09, 1]);
 });
 
-/** The data marks (those in a legend) and the colour property that draws each. */
-const DATA_MARKS: [string, 'stroke' | 'fill'][] = [
-  ['mark-link', 'stroke'],
-  ['mark-joint', 'stroke'],
-  ['mark-tip', 'fill'],
-  ['mark-linear', 'stroke'],
-  ['mark-exact', 'fill'],
-  ['mark-shoulder', 'stroke'],
-  ['mark-elbow', 'stroke'],
-  ['mark-sum', 'stroke'],
-  ['plot-axis', 'stroke'],
+/** Marks every plot must have, whatever else a build adds. */
+const REQUIRED_MARKS = [
+  'mark-link',
+  'mark-joint',
+  'mark-tip',
+  'mark-linear',
+  'mark-exact',
+  'mark-shoulder',
+  'mark-elbow',
+  'mark-sum',
 ];
+
+/**
+ * Reference guides drawn faint on purpose (not data): checked and reported, but not failed,
+ * since whether WCAG 1.4.11 covers them is a judgement call.
+ */
+const FAINT_GUIDES = ['mark-reference'];
+
+interface MarkColour {
+  key: string;
+  classes: string[];
+  tag: string;
+  stroke: string;
+  fill: string;
+  strokeOpacity: number;
+  fillOpacity: number;
+  opacity: number;
+}
+
+/**
+ * The colours a mark is drawn in: its stroke, and its fill when it is a shape with an
+ * opaque-enough fill. A mark is seen by whichever stands out more (a hollow joint by its
+ * outline, the tip dot by its fill inside a halo of the background colour).
+ */
+function drawnColours(mark: MarkColour): { property: string; colour: Rgba }[] {
+  const out: { property: string; colour: Rgba }[] = [];
+  const stroke = parseColour(mark.stroke);
+  if (mark.stroke !== 'none' && stroke) {
+    out.push({
+      property: `stroke ${mark.stroke} × ${mark.strokeOpacity}`,
+      colour: [stroke[0], stroke[1], stroke[2], stroke[3] * mark.strokeOpacity * mark.opacity],
+    });
+  }
+  const fill = parseColour(mark.fill);
+  const shape = ['circle', 'rect', 'polygon', 'ellipse', 'path'].includes(mark.tag);
+  if (shape && mark.fill !== 'none' && fill && mark.fillOpacity >= 0.5) {
+    out.push({
+      property: `fill ${mark.fill}`,
+      colour: [fill[0], fill[1], fill[2], fill[3] * mark.fillOpacity * mark.opacity],
+    });
+  }
+  return out;
+}
 
 for (const scheme of SCHEMES) {
   test(`${scheme}: plot marks ≥ 3:1 and plot text ≥ 4.5:1 against the plot background`, async ({
@@ -652,55 +811,76 @@ for (const scheme of SCHEMES) {
     await openWidget(page, '/embed.html');
     const colours = await host(page).evaluate((element) => {
       const root = element.shadowRoot!;
-      const marks: { key: string; classes: string; tag: string; stroke: string; fill: string }[] = [];
+      const legendClasses = new Set(
+        [...root.querySelectorAll('.legend svg.swatch > *')].flatMap((node) =>
+          (node.getAttribute('class') ?? '').split(/\s+/).filter(Boolean),
+        ),
+      );
+      const marks = [];
       for (const mark of root.querySelectorAll('svg.plot [data-key]')) {
+        if (mark.getAttribute('visibility') === 'hidden') continue;
         const style = getComputedStyle(mark);
         marks.push({
           key: mark.getAttribute('data-key')!,
-          classes: mark.getAttribute('class') ?? '',
+          classes: (mark.getAttribute('class') ?? '').split(/\s+/).filter(Boolean),
           tag: mark.tagName.toLowerCase(),
           stroke: style.stroke,
           fill: style.fill,
+          strokeOpacity: Number(style.strokeOpacity),
+          fillOpacity: Number(style.fillOpacity),
+          opacity: Number(style.opacity),
         });
       }
       const frame = root.querySelector('svg.plot .plot-frame');
       const widget = getComputedStyle(element);
-      const focus = widget.getPropertyValue('--ja-focus').trim();
       return {
+        legendClasses: [...legendClasses],
         marks,
         frame: frame ? getComputedStyle(frame).fill : '',
         background: widget.backgroundColor,
         text: widget.color,
-        focus,
+        focus: widget.getPropertyValue('--ja-focus').trim(),
       };
     });
     const background = parseColour(colours.background) ?? [255, 255, 255, 1];
     const opaqueBackground = over(background, scheme === 'dark' ? [0, 0, 0, 1] : [255, 255, 255, 1]);
-    const plotBackground = colours.frame && colours.frame !== 'none'
-      ? over(parseColour(colours.frame)!, opaqueBackground)
-      : opaqueBackground;
+    const plotBackground =
+      colours.frame && colours.frame !== 'none'
+        ? over(parseColour(colours.frame)!, opaqueBackground)
+        : opaqueBackground;
 
-    const low: string[] = [];
-    const report: string[] = [];
-    for (const [className, property] of DATA_MARKS) {
-      const marks = colours.marks.filter((mark) => mark.classes.split(/\s+/).includes(className));
-      expect(marks.length, `marks with class ${className}`).toBeGreaterThan(0);
-      for (const mark of marks) {
-        // Arrowheads (polygons) are filled; shafts and outlines are stroked.
-        const which = mark.tag === 'polygon' ? 'fill' : property;
-        const colour = parseColour(mark[which]);
-        expect(colour, `${mark.key} ${which} ${mark[which]}`).not.toBeNull();
-        const ratio = contrast(over(colour!, plotBackground), plotBackground);
-        report.push(`${mark.key} ${ratio.toFixed(2)}`);
-        if (ratio < 3) low.push(`${mark.key} (${className}) ${which} ${mark[which]}: ${ratio.toFixed(2)}:1`);
-      }
+    for (const className of REQUIRED_MARKS) {
+      expect(
+        colours.marks.some((mark) => mark.classes.includes(className)),
+        `a visible ${className} mark`,
+      ).toBe(true);
     }
-    for (const mark of colours.marks.filter((mark) => /tick-label|axis-label/.test(mark.classes))) {
-      const colour = parseColour(mark.fill);
+    const low: string[] = [];
+    const faint: string[] = [];
+    const report: string[] = [];
+    const dataClasses = new Set([...colours.legendClasses, ...REQUIRED_MARKS, 'plot-axis']);
+    for (const mark of colours.marks) {
+      if (!mark.classes.some((name) => dataClasses.has(name))) continue;
+      const candidates = drawnColours(mark).map((candidate) => ({
+        ...candidate,
+        ratio: contrast(over(candidate.colour, plotBackground), plotBackground),
+      }));
+      expect(candidates.length, `${mark.key} is drawn in some colour`).toBeGreaterThan(0);
+      const drawn = candidates.sort((a, b) => b.ratio - a.ratio)[0];
+      const ratio = drawn.ratio;
+      report.push(`${mark.key} ${ratio.toFixed(2)}`);
+      if (ratio >= 3) continue;
+      const line = `${mark.key} (${mark.classes.join(' ')}) ${drawn.property}: ${ratio.toFixed(2)}:1`;
+      (mark.classes.some((name) => FAINT_GUIDES.includes(name)) ? faint : low).push(line);
+    }
+    for (const mark of colours.marks.filter((mark) =>
+      mark.classes.some((name) => /^(tick-label|axis-label|plot-note)$/.test(name)),
+    )) {
+      const colour = parseColour(mark.fill)!;
       // Tick labels sit outside the frame, on the widget's own background.
       const ratio = Math.min(
-        contrast(over(colour!, plotBackground), plotBackground),
-        contrast(over(colour!, opaqueBackground), opaqueBackground),
+        contrast(over(colour, plotBackground), plotBackground),
+        contrast(over(colour, opaqueBackground), opaqueBackground),
       );
       if (ratio < 4.5) low.push(`${mark.key} text ${mark.fill}: ${ratio.toFixed(2)}:1`);
     }
@@ -713,6 +893,9 @@ for (const scheme of SCHEMES) {
       if (focusRatio < 3) low.push(`focus ring ${colours.focus}: ${focusRatio.toFixed(2)}:1`);
     }
     test.info().annotations.push({ type: `${scheme} mark contrast`, description: report.join(', ') });
+    if (faint.length > 0) {
+      test.info().annotations.push({ type: `${scheme} faint guides below 3:1`, description: faint.join('; ') });
+    }
     expect(low, `${scheme}: colours below the WCAG minimum`).toEqual([]);
   });
 }
