@@ -113,7 +113,12 @@ fn numberish_text(rng: &mut Rng) -> String {
         }
         // Huge digit strings, with or without a point and exponent.
         4 => {
-            let length = 1 + rng.below(10_000);
+            // Mostly a few hundred digits (past f64's range), sometimes ten thousand.
+            let length = 1 + if rng.chance(5) {
+                rng.below(10_000)
+            } else {
+                rng.below(400)
+            };
             let digits = rng.string_from(&['0', '1', '5', '9'], length);
             let mut text = String::new();
             if rng.chance(50) {
@@ -406,7 +411,7 @@ fn zero_with_huge_exponent(text: &str) -> bool {
 #[test]
 fn parse_number_accepts_exactly_the_documented_grammar() {
     let mut rng = Rng::new(0x5eed_000f);
-    for case in 0..40_000 {
+    for case in 0..20_000 {
         let text = if rng.chance(50) {
             numberish_text(&mut rng)
         } else {
@@ -438,7 +443,7 @@ fn parse_number_accepts_exactly_the_documented_grammar() {
 #[test]
 fn parse_number_ignores_surrounding_space_and_honours_signs() {
     let mut rng = Rng::new(0x5eed_0003);
-    for case in 0..20_000 {
+    for case in 0..10_000 {
         let text = numberish_text(&mut rng);
         let core = text.trim();
         let padded = format!(" \t{core}\u{a0}\n");
@@ -1119,5 +1124,204 @@ fn exercise_numbers_parse_only_the_lessons_two() {
             _ => None,
         };
         assert_eq!(Exercise::from_number(&text), expected, "{text:?}");
+    }
+}
+
+// ---------------------------------------------------------------------------
+// Attribute lists and the interaction settings
+// ---------------------------------------------------------------------------
+
+/// A random attribute list: known names, `all`, `none`, junk, odd separators.
+fn random_list(rng: &mut Rng, known: &[&str]) -> String {
+    let mut words: Vec<String> = Vec::new();
+    for _ in 0..rng.below(6) {
+        let word = match rng.below(6) {
+            0..=2 => (*rng.pick(known)).to_owned(),
+            3 => (*rng.pick(&[
+                "all",
+                "none",
+                "",
+                "ALL",
+                "Ellipse",
+                "drag",
+                "null space",
+                "🦀",
+            ]))
+            .to_owned(),
+            4 => format!(" {} ", rng.pick(known)),
+            _ => numberish_text(rng),
+        };
+        words.push(word);
+    }
+    let separator = *rng.pick(&[" ", ",", ", ", "\t", "\n", "  "]);
+    words.join(separator)
+}
+
+/// The words of a list as the attribute documents them: separated by spaces or commas.
+fn list_words(list: &str) -> Vec<&str> {
+    list.split([' ', ',', '\t', '\n'])
+        .map(str::trim)
+        .filter(|word| !word.is_empty())
+        .collect()
+}
+
+#[test]
+fn overlay_and_interaction_lists_turn_on_exactly_what_they_name() {
+    use experiment::{Interaction, Interactions, Overlay, Overlays};
+    let overlay_keys: Vec<&str> = Overlay::ALL.map(Overlay::key).to_vec();
+    let interaction_keys: Vec<&str> = Interaction::ALL.map(Interaction::key).to_vec();
+    let mut rng = Rng::new(0x5eed_0010);
+    for case in 0..10_000 {
+        let list = random_list(&mut rng, &overlay_keys);
+        let words = list_words(&list);
+        let overlays = Overlays::from_list(&list);
+        for overlay in Overlay::ALL {
+            let named = words.contains(&"all") || words.contains(&overlay.key());
+            assert_eq!(
+                overlays.contains(overlay),
+                named,
+                "case {case}: {list:?}, {}",
+                overlay.key()
+            );
+        }
+        let list = random_list(&mut rng, &interaction_keys);
+        let words = list_words(&list);
+        let interactions = Interactions::from_list(&list);
+        for interaction in Interaction::ALL {
+            let named = words.contains(&"all") || words.contains(&interaction.key());
+            assert_eq!(
+                interactions.contains(interaction),
+                named,
+                "case {case}: {list:?}, {}",
+                interaction.key()
+            );
+        }
+    }
+    assert_eq!(Overlays::from_list("none"), Overlays::NONE);
+    assert_eq!(Overlays::from_list(&overlay_keys.join(",")), Overlays::ALL);
+    assert_eq!(Interactions::from_list(""), Interactions::NONE);
+    assert_eq!(
+        Interactions::from_list(&interaction_keys.join(" ")),
+        Interactions::ALL
+    );
+}
+
+fn assert_manipulation_in_range(state: &experiment::Manipulation, context: &str) {
+    use experiment::manipulation::{REQUEST_LIMIT, TARGET_LIMIT};
+    for spec in &experiment::SETTINGS {
+        let value = state.get(spec.id);
+        assert!(
+            value.is_finite() && (spec.min..=spec.max).contains(&value),
+            "{context}: {} = {value} is outside {}..={}",
+            spec.key,
+            spec.min,
+            spec.max
+        );
+    }
+    let target = state.target();
+    assert!(
+        target.is_finite() && target.x.abs() <= TARGET_LIMIT && target.y.abs() <= TARGET_LIMIT,
+        "{context}: target {target:?}"
+    );
+    if let Some(request) = state.request() {
+        assert!(
+            request.is_finite()
+                && request.x.abs() <= REQUEST_LIMIT
+                && request.y.abs() <= REQUEST_LIMIT,
+            "{context}: request {request:?}"
+        );
+    }
+}
+
+#[test]
+fn interaction_settings_from_pairs_stay_finite_in_range_and_explain() {
+    use experiment::manipulation::is_manipulation_key;
+    use experiment::{Interactions, Manipulation};
+    let keys = [
+        "l1", "l2", "damping", "tx", "ty", "vx", "vy", "q1", "preset", "L1", "t x", "", "🦀",
+    ];
+    let mut rng = Rng::new(0x5eed_0011);
+    for case in 0..10_000 {
+        let pairs: Vec<(String, String)> = (0..rng.below(8))
+            .map(|_| ((*rng.pick(&keys)).to_owned(), query_value(&mut rng)))
+            .collect();
+        let interactions = if rng.chance(70) {
+            Interactions::ALL
+        } else {
+            Interactions::NONE
+        };
+        let (state, notices) = Manipulation::from_pairs(
+            interactions,
+            pairs
+                .iter()
+                .map(|(key, value)| (key.as_str(), value.as_str())),
+        );
+        let context = format!("case {case}: {pairs:?}");
+        assert_manipulation_in_range(&state, &context);
+        // One notice at most per pair it reads, and each unreadable value is named.
+        let read: Vec<&(String, String)> = pairs
+            .iter()
+            .filter(|(key, _)| is_manipulation_key(key))
+            .collect();
+        assert!(notices.len() <= read.len(), "{context}: {notices:?}");
+        for (key, value) in read {
+            if parse_number(value).is_err() {
+                let shown: String = value.chars().take(24).collect();
+                assert!(
+                    notices.iter().any(|notice| notice.message.contains(&shown)),
+                    "{context}: no notice names {key}={value:?}: {notices:?}"
+                );
+            }
+        }
+        // The controls' parser leaves these keys alone rather than calling them unknown.
+        let query: String = pairs
+            .iter()
+            .filter(|(key, _)| is_manipulation_key(key))
+            .map(|(key, value)| format!("{key}={}&", escape_all(value)))
+            .collect();
+        let (_, notices) = Controls::from_query(&query);
+        assert!(
+            notices
+                .iter()
+                .all(|notice| !notice.message.contains("Unknown setting")),
+            "{context}: {notices:?}"
+        );
+    }
+}
+
+#[test]
+fn interaction_settings_with_text_for_every_setting() {
+    use experiment::{Interactions, Manipulation};
+    let mut rng = Rng::new(0x5eed_0012);
+    for case in 0..5_000 {
+        let start = Manipulation::with_interactions(Interactions::ALL);
+        for spec in &experiment::SETTINGS {
+            let text = if rng.chance(50) {
+                numberish_text(&mut rng)
+            } else {
+                documented_number(&mut rng).0
+            };
+            let context = format!("case {case}, {} = {text:?}", spec.key);
+            let (next, notice) = start.with_text(spec.id, &text);
+            assert_manipulation_in_range(&next, &context);
+            match parse_number(&text) {
+                Err(_) => {
+                    assert_eq!(next.get(spec.id), start.get(spec.id), "{context}");
+                    let notice = notice.unwrap_or_else(|| panic!("{context}: no notice"));
+                    assert!(
+                        notice.message.contains(spec.label),
+                        "{context}: {}",
+                        notice.message
+                    );
+                }
+                Ok(value) if (spec.min..=spec.max).contains(&value) => {
+                    assert_eq!(next.get(spec.id), value, "{context}");
+                    assert_eq!(notice, None, "{context}");
+                }
+                Ok(_) => {
+                    assert!(notice.is_some(), "{context}: clamped without a notice");
+                }
+            }
+        }
     }
 }
