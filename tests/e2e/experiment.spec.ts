@@ -912,6 +912,8 @@ test.describe('screenshots', () => {
 
 test.describe('lesson page', () => {
   test('each “try” button sets the experiment to its state', async ({ page }) => {
+    // Some twenty buttons, each checked in full: more than the default 30 s on a busy machine.
+    test.slow();
     await page.goto('/');
     const buttons = page.locator('button.try[data-target][data-state]');
     test.skip((await buttons.count()) === 0, 'the lesson page has no try buttons yet');

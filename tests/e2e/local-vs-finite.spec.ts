@@ -258,14 +258,14 @@ test.describe('motion over the step', () => {
     const tip = plotMark(page, 'arm', 'tip');
     const start = await centre(tip);
     const exact = await centre(plotMark(page, 'arm', 'exact'));
-    await expect(scrub(page)).toHaveAttribute('aria-valuetext', '0.00 s of 0.20 s');
+    await expect(scrub(page)).toHaveAttribute('aria-valuetext', '0.00 seconds of 0.20 seconds');
     await expect(host(page).locator('.motion-time')).toHaveText('0.00 s of 0.20 s');
     await expectDrawn(plotMark(page, 'arm', 'start-fore-link'), false);
 
     // Keyboard: fifty steps of 1 % each take the arm half way along the arc.
     await scrub(page).focus();
     for (let press = 0; press < 50; press += 1) await page.keyboard.press('ArrowRight');
-    await expect(scrub(page)).toHaveAttribute('aria-valuetext', '0.10 s of 0.20 s');
+    await expect(scrub(page)).toHaveAttribute('aria-valuetext', '0.10 seconds of 0.20 seconds');
     await expect.poll(async () => (await centre(tip))[1]).toBeLessThan(start[1] - 1);
     const half = await centre(tip);
     const linearNow = await centre(plotMark(page, 'arm', 'linear-now'));
@@ -283,7 +283,7 @@ test.describe('motion over the step', () => {
     await screenshot(page, 'local-scrubbed-half');
 
     await page.keyboard.press('End');
-    await expect(scrub(page)).toHaveAttribute('aria-valuetext', '0.20 s of 0.20 s');
+    await expect(scrub(page)).toHaveAttribute('aria-valuetext', '0.20 seconds of 0.20 seconds');
     await expect.poll(() => centre(tip)).toEqual(exact);
     // The fore link ends at the tip it carries.
     const fore = await markNumbers(plotMark(page, 'arm', 'fore-link'), ['x2', 'y2']);
@@ -300,12 +300,12 @@ test.describe('motion over the step', () => {
     await openWidget(page, '/embed.html');
     await scrub(page).focus();
     await page.keyboard.press('End');
-    await expect(scrub(page)).toHaveAttribute('aria-valuetext', '0.20 s of 0.20 s');
+    await expect(scrub(page)).toHaveAttribute('aria-valuetext', '0.20 seconds of 0.20 seconds');
     await page.goto('/embed.html?dt=0.5');
     await expect(readout(page, 'tip')).toHaveText(/^\(.+\)$/);
     await scrub(page).focus();
     await page.keyboard.press('End');
-    await expect(scrub(page)).toHaveAttribute('aria-valuetext', '0.50 s of 0.50 s');
+    await expect(scrub(page)).toHaveAttribute('aria-valuetext', '0.50 seconds of 0.50 seconds');
     await expect
       .poll(() => centre(plotMark(page, 'arm', 'tip')))
       .toEqual(await centre(plotMark(page, 'arm', 'exact')));
@@ -323,7 +323,7 @@ test.describe('motion over the step', () => {
     await expect(playButton(page)).toHaveText('Play', { timeout: 5_000 });
     const exact = await centre(plotMark(page, 'arm', 'exact'));
     expect(await centre(tip)).toEqual(exact);
-    await expect(scrub(page)).toHaveAttribute('aria-valuetext', '0.20 s of 0.20 s');
+    await expect(scrub(page)).toHaveAttribute('aria-valuetext', '0.20 seconds of 0.20 seconds');
     await page.waitForTimeout(300);
     expect(await centre(tip)).toEqual(exact);
 
@@ -373,7 +373,7 @@ test.describe('motion over the step', () => {
     await expect(playButton(page)).toBeFocused();
     await page.keyboard.press('Tab');
     await expect(scrub(page)).toBeFocused();
-    await expect(scrub(page)).toHaveAccessibleName('Time within the step');
+    await expect(scrub(page)).toHaveAccessibleName('Time within the step (s)');
   });
 });
 

@@ -35,7 +35,7 @@ pub use manipulation_view::{
     HANDLES, HandleView, MANIPULATION_READOUTS, ManipulationAnalysis, ManipulationScene,
     manipulation_scene,
 };
-pub use options::{Overlay, Overlays, ViewOptions, motion_time_text};
+pub use options::{Overlay, Overlays, ViewOptions, motion_time_spoken, motion_time_text};
 pub use plot::{PLOTS, PlotScene, PlotSpec};
 pub use preset::Preset;
 pub use readouts::{

@@ -139,14 +139,25 @@ impl ViewOptions {
     }
 }
 
-/// What the motion control says for assistive technology and beside itself:
-/// "0.10 s of 0.20 s".
+/// What the motion control shows beside itself: "0.10 s of 0.20 s".
 pub fn motion_time_text(controls: &Controls, fraction: f64) -> String {
+    let [time, duration] = motion_times(controls, fraction);
+    format!("{time} s of {duration} s")
+}
+
+/// What the motion control's slider says to assistive technology, units
+/// spelled out as the other sliders do: "0.10 seconds of 0.20 seconds".
+pub fn motion_time_spoken(controls: &Controls, fraction: f64) -> String {
+    let [time, duration] = motion_times(controls, fraction);
+    format!("{time} seconds of {duration} seconds")
+}
+
+/// The time into the step and the step's duration, two decimals each.
+fn motion_times(controls: &Controls, fraction: f64) -> [String; 2] {
     let duration = controls.get(ControlId::Duration);
     let options = ViewOptions::default().with_motion_fraction(fraction);
-    format!(
-        "{} s of {} s",
+    [
         fixed(options.motion_fraction() * duration, 2),
-        fixed(duration, 2)
-    )
+        fixed(duration, 2),
+    ]
 }

@@ -7,8 +7,8 @@ use experiment::plot::Mark;
 use experiment::plot::arm::ELLIPSE_SECONDS;
 use experiment::plot::axes::INNER;
 use experiment::{
-    ControlId, Controls, Overlay, Overlays, PLOTS, Preset, Scene, ViewOptions, motion_time_text,
-    view, view_with,
+    ControlId, Controls, Overlay, Overlays, PLOTS, Preset, Scene, ViewOptions, motion_time_spoken,
+    motion_time_text, view, view_with,
 };
 
 fn scene(controls: &Controls) -> Scene {
@@ -379,6 +379,10 @@ fn the_motion_fraction_is_clamped_and_says_its_time() {
     assert_eq!(motion_time_text(&controls, 0.5), "0.10 s of 0.20 s");
     assert_eq!(motion_time_text(&controls, -1.0), "0.00 s of 0.20 s");
     assert_eq!(motion_time_text(&controls, 1.0), "0.20 s of 0.20 s");
+    assert_eq!(
+        motion_time_spoken(&controls, 0.5),
+        "0.10 seconds of 0.20 seconds"
+    );
 }
 
 // The overlays switch.

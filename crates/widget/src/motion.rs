@@ -10,7 +10,7 @@
 use std::cell::RefCell;
 use std::rc::Rc;
 
-use experiment::{Controls, motion_time_text};
+use experiment::{Controls, motion_time_spoken, motion_time_text};
 use wasm_bindgen::JsCast;
 use wasm_bindgen::prelude::*;
 use web_sys::{Element, HtmlInputElement, MediaQueryList};
@@ -26,7 +26,7 @@ const REDUCED_MOTION: &str = "(prefers-reduced-motion: reduce)";
 
 /// The control's markup: fixed text only, nothing from the page or the reader.
 const MARKUP: &str = "<div class=\"motion\" role=\"group\" aria-labelledby=\"motion-label\">\
-<label id=\"motion-label\" for=\"motion-scrub\">Time within the step</label>\
+<label id=\"motion-label\" for=\"motion-scrub\">Time within the step (s)</label>\
 <div class=\"motion-inputs\"><button type=\"button\" class=\"motion-play\">Play</button>\
 <input class=\"motion-scrub\" id=\"motion-scrub\" type=\"range\" min=\"0\" max=\"1\" step=\"0.01\" value=\"0\">\
 <span class=\"motion-time\" aria-hidden=\"true\"></span></div>\
@@ -133,13 +133,14 @@ pub(crate) fn attach(inner: &Rc<RefCell<Inner>>, container: &Element) -> Result<
 }
 
 impl MotionControl {
-    /// Writes "0.10 s of 0.20 s" beside the slider and as its spoken value,
-    /// when it changed.
+    /// Writes "0.10 s of 0.20 s" beside the slider and "0.10 seconds of 0.20
+    /// seconds" as its spoken value, when they changed.
     pub(crate) fn show_time(&mut self, controls: &Controls, fraction: f64) {
         let text = motion_time_text(controls, fraction);
         if text != self.shown_time {
             self.time.set_text_content(Some(&text));
-            let _ = self.scrub.set_attribute("aria-valuetext", &text);
+            let spoken = motion_time_spoken(controls, fraction);
+            let _ = self.scrub.set_attribute("aria-valuetext", &spoken);
             self.shown_time = text;
         }
     }
