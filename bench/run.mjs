@@ -26,6 +26,8 @@ const LAUNCH_ARGS = [
   '--disable-background-networking', '--disable-component-update', '--disable-sync',
 ];
 const VIEWPORT = { width: 1280, height: 720 };
+/** Longer than the widget's 700 ms live-region delay, with room for a busy machine. */
+const ANNOUNCEMENT_SETTLE_MS = 1500;
 /** The readouts of the default state, which mark the first complete render. */
 const DEFAULT_READOUTS = { tip: '(1.000, 1.000)', velocity: '(0.000, 0.500)', error: '0.004999' };
 const BUDGETS = {
@@ -227,23 +229,26 @@ async function measure(browser, options, variant, { interact }) {
     const dragAfter = await metrics(cdp);
     result.drag = perStep(dragBefore, dragAfter, options.steps);
     result.dragInputs = await page.evaluate(() => window.__inputs);
+    // The live region speaks 700 ms after the last change; let both have spoken.
+    await page.waitForTimeout(ANNOUNCEMENT_SETTLE_MS);
     result.dragEnd = await markup(page, variant.host);
 
-    // Programmatic updates: `element.state = { q1 }`, one a frame, from −180° to 180°.
-    await page.waitForTimeout(800);
+    // Programmatic updates: `element.state = { q1 }`, one a frame, from −180° to 180°, each
+    // set from an animation-frame callback (so the work counts as script on both pages), then
+    // one more frame for a widget that renders on the next frame.
     const updateBefore = await metrics(cdp);
-    await host.evaluate(async (element, count) => {
-      const frame = () => new Promise((resolve) => requestAnimationFrame(() => resolve()));
-      element.state = { q1: -180 };
-      await frame();
-      for (let i = 1; i <= count; i += 1) {
+    await host.evaluate((element, count) => new Promise((resolve) => {
+      let i = 0;
+      const tick = () => {
         element.state = { q1: -180 + (360 * i) / count };
-        await frame();
-      }
-      await frame();
-    }, options.updates);
+        i += 1;
+        requestAnimationFrame(i <= count ? tick : () => requestAnimationFrame(() => resolve()));
+      };
+      requestAnimationFrame(tick);
+    }), options.updates);
     const updateAfter = await metrics(cdp);
     result.update = perStep(updateBefore, updateAfter, options.updates + 1);
+    await page.waitForTimeout(ANNOUNCEMENT_SETTLE_MS);
     result.updateEnd = await markup(page, variant.host);
     if (errors.length) result.errors = errors;
     return result;

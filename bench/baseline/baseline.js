@@ -543,7 +543,7 @@ const scenes = (s, fraction) => [armPlot(s, fraction), velocityPlot(s), converge
 // ---------------------------------------------------------------- the element
 
 const MOTION = '<div class="motion" role="group" aria-labelledby="motion-label">'
-  + '<label id="motion-label" for="motion-scrub">Time within the step</label>'
+  + '<label id="motion-label" for="motion-scrub">Time within the step (s)</label>'
   + '<div class="motion-inputs"><button type="button" class="motion-play">Play</button>'
   + '<input class="motion-scrub" id="motion-scrub" type="range" min="0" max="1" step="0.01" value="0">'
   + '<span class="motion-time" aria-hidden="true"></span></div>'
@@ -772,10 +772,11 @@ class BaselineArm extends HTMLElement {
       button.setAttribute('aria-pressed', matching === PRESETS[index] ? 'true' : 'false');
     });
     this.pending = `Tip velocity ${pair(s.velocity, 3)} metres per second, speed ${fixed(len(s.velocity), 3)}, rank ${s.rank1 ? '1 of 2' : '2 of 2'}.`;
-    const time = `${fixed(this.fraction * s.values[4], 2)} s of ${fixed(s.values[4], 2)} s`;
+    const [now, duration] = [fixed(this.fraction * s.values[4], 2), fixed(s.values[4], 2)];
+    const time = `${now} s of ${duration} s`;
     if (time !== this.shownTime) {
       this.time.textContent = time;
-      this.scrub.setAttribute('aria-valuetext', time);
+      this.scrub.setAttribute('aria-valuetext', `${now} seconds of ${duration} seconds`);
       this.shownTime = time;
     }
   }
