@@ -196,11 +196,8 @@ test.describe('when the module cannot start', () => {
   test('a module that fails before the bindings arrive leaves no uncaught promise rejection', async ({
     page,
   }) => {
-    // Not spelled out by the issue, so marked as expected to fail until the bootstrap is
-    // fixed (reported): web/js/jacobian-arm.js stores `compiled = compileModule()` and only
-    // awaits it after `await loadGlue(...)`, so when compiling fails first the rejection is
-    // unhandled for a while and the page reports "Uncaught (in promise) CompileError".
-    test.fail();
+    // The bootstrap awaits the compile and the bindings together, so a compile error is
+    // handled at once even while the bindings are still on their way.
     const uncaught: string[] = [];
     page.on('pageerror', (error) => uncaught.push(error.message));
     await page.route('**/pkg/*.js*', async (route) => {

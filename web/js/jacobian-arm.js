@@ -60,8 +60,10 @@ let instances = 0;
 /** @returns {Promise<object>} initialised bindings of a new instance */
 async function instantiate() {
   compiled ??= compileModule();
-  const glue = await loadGlue(instances++);
-  await glue.default({ module_or_path: await compiled });
+  // Awaited together, so a module that fails to compile is reported at once
+  // rather than as an unhandled rejection while the bindings still load.
+  const [glue, module] = await Promise.all([loadGlue(instances++), compiled]);
+  await glue.default({ module_or_path: module });
   return glue;
 }
 
