@@ -418,6 +418,10 @@ pub fn parse_number(text: &str) -> Result<f64, ParseProblem> {
 /// `value × 10^exponent`; exact powers of ten up to 10²² keep one rounding.
 fn scale_by_power_of_ten(mut value: f64, mut exponent: i32) -> f64 {
     const EXACT: i32 = 22;
+    if value == 0.0 {
+        // Zero stays zero whatever the exponent; 0 × 10³⁰⁹ must not become 0 × ∞.
+        return 0.0;
+    }
     let power = |count: i32| (0..count).fold(1.0_f64, |power, _| power * 10.0);
     while exponent > EXACT && value.is_finite() && value != 0.0 {
         value *= power(EXACT);
@@ -537,6 +541,7 @@ mod tests {
         }
         assert_eq!(parse_number("1e999"), Err(ParseProblem::NotANumber));
         assert_eq!(parse_number("1e-999"), Ok(0.0));
+        assert_eq!(parse_number("0e309"), Ok(0.0));
         assert_eq!(parse_number("   "), Err(ParseProblem::Empty));
     }
 }

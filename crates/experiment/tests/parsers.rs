@@ -396,18 +396,6 @@ fn reference_parse(text: &str) -> Option<f64> {
     normal.parse::<f64>().ok().filter(|value| value.is_finite())
 }
 
-/// Whether `text` is a zero mantissa with an exponent past f64's range, like `0e309`.
-fn zero_with_huge_exponent(text: &str) -> bool {
-    let Some((mantissa, exponent)) = text.trim().split_once(['e', 'E']) else {
-        return false;
-    };
-    let digits_are_zero = mantissa
-        .chars()
-        .all(|c| matches!(c, '0' | '.' | ',' | '+' | '-' | '−'));
-    let exponent: String = exponent.chars().filter(char::is_ascii_digit).collect();
-    digits_are_zero && exponent.len() >= 3 && !exponent.trim_start_matches('0').is_empty()
-}
-
 #[test]
 fn parse_number_accepts_exactly_the_documented_grammar() {
     let mut rng = Rng::new(0x5eed_000f);
@@ -419,11 +407,6 @@ fn parse_number_accepts_exactly_the_documented_grammar() {
         };
         let reference = reference_parse(&text);
         let parsed = parse_number(&text).ok();
-        if reference == Some(0.0) && parsed.is_none() && zero_with_huge_exponent(&text) {
-            // Known and harmless: "0e309" is refused as not a number rather than
-            // read as 0 (reported to the widget author; no reader types it).
-            continue;
-        }
         match (parsed, reference) {
             (Some(parsed), Some(reference)) => {
                 let tolerance = 1e-14 * reference.abs().max(1e-300);
