@@ -97,7 +97,9 @@ for (const scheme of SCHEMES) {
           'data-failed',
           '',
         );
-        await expect(page.locator('.jacobian-arm-static')).toBeVisible();
+        await expect(
+          page.locator('jacobian-arm#experiment-widget .jacobian-arm-static'),
+        ).toBeVisible();
         expect(await axeViolations(page)).toEqual([]);
       });
     }
@@ -123,6 +125,8 @@ test('axe: the standalone file served over HTTP has no violations either', async
 interface FocusStop {
   name: string;
   inWidget: boolean;
+  /** The id of the widget the stop is in ('' outside any). */
+  widgetId: string;
   /** Position of the focused element among the widget's elements in tree order (−1 outside). */
   treeIndex: number;
   focusVisible: boolean;
@@ -166,6 +170,7 @@ async function focusStop(page: Page): Promise<FocusStop> {
     return {
       name: label,
       inWidget,
+      widgetId: root ? (root.host as HTMLElement).id : '',
       treeIndex: root ? [...root.querySelectorAll('*')].indexOf(element) : -1,
       focusVisible: element.matches(':focus-visible'),
       outline: `${style.outlineStyle} ${style.outlineWidth} ${style.outlineColor}`,
@@ -230,8 +235,15 @@ async function widgetFocusables(widget: Locator): Promise<number[]> {
 
 /** Asserts the widget's tab stops: every focusable element once, in tree order, each with a
  * visible focus indicator, and the named controls in their order. */
-async function expectWidgetStops(page: Page, stops: FocusStop[]): Promise<void> {
-  const inWidget = stops.filter((stop) => stop.inWidget);
+async function expectWidgetStops(
+  page: Page,
+  stops: FocusStop[],
+  widget: Locator = host(page),
+): Promise<void> {
+  // On a page with several widgets (the lesson has a second, hands-on copy), each is
+  // checked on its own: its stops, in its reading order, one run of consecutive stops.
+  const id = (await widget.getAttribute('id')) ?? '';
+  const inWidget = stops.filter((stop) => stop.inWidget && stop.widgetId === id);
   const names = inWidget.map((stop) => stop.name);
   expect(
     names.filter((name) => WIDGET_ORDER.includes(name)),
@@ -240,10 +252,10 @@ async function expectWidgetStops(page: Page, stops: FocusStop[]): Promise<void> 
   expect(
     inWidget.map((stop) => stop.treeIndex),
     `the widget's tab order follows its reading order: ${names.join(', ')}`,
-  ).toEqual(await widgetFocusables(host(page)));
-  const first = stops.findIndex((stop) => stop.inWidget);
+  ).toEqual(await widgetFocusables(widget));
+  const first = stops.findIndex((stop) => stop.inWidget && stop.widgetId === id);
   expect(
-    stops.slice(first, first + inWidget.length).every((stop) => stop.inWidget),
+    stops.slice(first, first + inWidget.length).every((stop) => stop.widgetId === id),
     'the widget’s stops are consecutive',
   ).toBe(true);
   const problems = inWidget
@@ -335,6 +347,9 @@ test.describe('keyboard', () => {
       .map(describeStop);
     expect(problems, 'tab stops without a visible focus indicator, or off screen').toEqual([]);
     await expectWidgetStops(page, stops);
+    // The hands-on copy (every interaction on) has the same controls first, then its
+    // handles, motion control and panels, all in reading order.
+    await expectWidgetStops(page, stops, page.locator('jacobian-arm#hands-on-widget'));
   });
 
   test('the skip link moves focus to the lesson', async ({ page }) => {

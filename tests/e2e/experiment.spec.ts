@@ -912,8 +912,9 @@ test.describe('screenshots', () => {
 
 test.describe('lesson page', () => {
   test('each “try” button sets the experiment to its state', async ({ page }) => {
-    // Some twenty buttons, each checked in full: more than the default 30 s on a busy machine.
-    test.slow();
+    // Some thirty buttons, each checked in full (the hands-on copy's too): well over the
+    // default 30 s on a busy machine.
+    test.setTimeout(240_000);
     await page.goto('/');
     const buttons = page.locator('button.try[data-target][data-state]');
     test.skip((await buttons.count()) === 0, 'the lesson page has no try buttons yet');

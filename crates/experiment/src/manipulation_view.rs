@@ -268,6 +268,10 @@ pub fn manipulation_scene(full: &Analysis) -> ManipulationScene {
         Some((asked, resolved)) => {
             let damping = state.get(SettingId::Damping);
             let mut note = match resolved.solution.exact {
+                Some(_) if damping == 0.0 && resolved.scale < 1.0 => {
+                    "J is invertible here, so the exact rates J⁻¹v would produce the request."
+                        .to_owned()
+                }
                 Some(_) if damping == 0.0 => {
                     "J is invertible here, so the exact rates J⁻¹v produce the request.".to_owned()
                 }

@@ -216,7 +216,8 @@ fn panels_markup(interactions: Interactions) -> String {
                  id=\"setting-{key}\" min=\"{min}\" max=\"{max}\" step=\"{step}\" \
                  data-setting=\"{key}\"><input class=\"number\" type=\"text\" \
                  inputmode=\"decimal\" autocomplete=\"off\" spellcheck=\"false\" size=\"6\" \
-                 data-setting=\"{key}\" aria-label=\"{label}, exact value in {spoken}\">\
+                 data-setting=\"{key}\" data-control=\"{key}\" \
+                 aria-label=\"{label}, exact value in {spoken}\">\
                  <span class=\"unit\" aria-hidden=\"true\">{unit}</span></div></div>",
                 key = spec.key,
                 label = escape(spec.label),
