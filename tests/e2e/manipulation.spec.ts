@@ -447,6 +447,31 @@ test.describe('link lengths', () => {
   });
 });
 
+test('a render that does not move a handle does not write to it', async ({ page }) => {
+  await openWidget(page, PAGE);
+  const writes = await host(page).evaluate(async (element) => {
+    const root = element.shadowRoot!;
+    const seen: string[] = [];
+    const observer = new MutationObserver((records) => {
+      for (const record of records) {
+        seen.push(`${(record.target as Element).getAttribute('data-handle')} @${record.attributeName}`);
+      }
+    });
+    for (const handle of root.querySelectorAll('button.handle')) {
+      observer.observe(handle, { attributes: true });
+    }
+    // A longer step changes readouts and the step marks, not where any handle is.
+    const dt = root.querySelector<HTMLInputElement>('input.number[data-control=dt]')!;
+    dt.value = '0.25';
+    dt.dispatchEvent(new Event('input', { bubbles: true }));
+    await new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve)));
+    observer.disconnect();
+    return seen;
+  });
+  await expect(readout(page, 'duration')).toHaveText('0.25');
+  expect(writes).toEqual([]);
+});
+
 test('the plain embed page has no handles and no extra panels', async ({ page }) => {
   await openWidget(page, '/embed.html');
   await expect(host(page).locator('button.handle')).toHaveCount(0);

@@ -19,8 +19,8 @@ use experiment::plot::Swatch;
 use experiment::plot::axes::Frame;
 use experiment::plot::svg::{escape, swatch_markup};
 use experiment::{
-    HANDLES, Interaction, Interactions, MANIPULATION_READOUTS, Manipulation, ManipulationScene,
-    Notice, SETTINGS, SettingId, analyse_with, query_pairs,
+    HANDLES, HandleView, Interaction, Interactions, MANIPULATION_READOUTS, Manipulation,
+    ManipulationScene, Notice, SETTINGS, SettingId, analyse_with, query_pairs,
 };
 use kinematics::DVec2;
 use kinematics::format::fixed;
@@ -48,6 +48,8 @@ pub(crate) struct Hands {
     /// The state to return to on Reset.
     initial: Manipulation,
     readouts: Vec<Option<Element>>,
+    /// The unit beside each readout's value.
+    units: Vec<Option<Element>>,
     notes: Vec<Option<Element>>,
     request_panel: Option<Element>,
     handles: Vec<Option<HtmlElement>>,
@@ -55,6 +57,8 @@ pub(crate) struct Hands {
     drag: Option<Drag>,
     written: Vec<String>,
     written_settings: Vec<String>,
+    written_handles: Vec<Option<HandleView>>,
+    written_scaled: Option<bool>,
     /// Set when an edit was committed: the next render writes the value used
     /// into its field even though the field still has focus.
     committed: bool,
@@ -109,9 +113,13 @@ pub(crate) fn attach(inner: &Rc<RefCell<Inner>>, container: &Element) -> Result<
     status.insert_adjacent_html("afterend", &panels_markup(interactions))?;
     let handles = lay_handles(container, interactions)?;
     let find = |selector: String| container.query_selector(&selector).ok().flatten();
-    let readouts = MANIPULATION_READOUTS
+    let readouts: Vec<Option<Element>> = MANIPULATION_READOUTS
         .iter()
         .map(|(key, _)| find(format!(".interactions [data-readout=\"{key}\"]")))
+        .collect();
+    let units = MANIPULATION_READOUTS
+        .iter()
+        .map(|(key, _)| find(format!(".interactions [data-unit=\"{key}\"]")))
         .collect();
     let notes = Interaction::ALL
         .iter()
@@ -128,6 +136,7 @@ pub(crate) fn attach(inner: &Rc<RefCell<Inner>>, container: &Element) -> Result<
     let hands = Hands {
         initial,
         readouts,
+        units,
         notes,
         request_panel: find("[data-interaction=\"request-velocity\"]".to_owned()),
         handles,
@@ -135,6 +144,8 @@ pub(crate) fn attach(inner: &Rc<RefCell<Inner>>, container: &Element) -> Result<
         drag: None,
         written: Vec::new(),
         written_settings: Vec::new(),
+        written_handles: Vec::new(),
+        written_scaled: None,
         committed: false,
     };
 
@@ -676,20 +687,23 @@ pub(crate) fn settle(state: &mut Inner) {
 impl Hands {
     /// Writes the interactions' part of a scene, skipping unchanged values.
     pub(crate) fn apply(&mut self, scene: &ManipulationScene, manipulation: &Manipulation) {
-        let mut texts: Vec<(&Element, &str, &str)> = Vec::new();
-        for (readout, element) in scene.readouts.iter().zip(&self.readouts) {
-            if let Some(element) = element {
-                texts.push((element, "value", &readout.value));
+        // Values, their units ("none yet" has none) and the notes, each written
+        // only when it changed.
+        let mut texts: Vec<(&Element, &str)> = Vec::new();
+        for ((readout, value), unit) in scene.readouts.iter().zip(&self.readouts).zip(&self.units) {
+            if let (Some(value), Some(unit)) = (value, unit) {
+                texts.push((value, &readout.value));
+                texts.push((unit, readout.unit));
             }
         }
         for (note, element) in scene.notes.iter().zip(&self.notes) {
             if let Some(element) = element {
-                texts.push((element, "note", note));
+                texts.push((element, note));
             }
         }
-        // Labels are written once; units follow the value ("none" has none).
         if self.written.len() != texts.len() {
             self.written = vec![String::from("\u{0}"); texts.len()];
+            // Labels never change: written with the first values.
             for (readout, element) in scene.readouts.iter().zip(&self.readouts) {
                 let label = element
                     .as_ref()
@@ -700,17 +714,7 @@ impl Hands {
                 }
             }
         }
-        for (readout, element) in scene.readouts.iter().zip(&self.readouts) {
-            if let Some(unit) = element
-                .as_ref()
-                .and_then(|element| element.next_element_sibling())
-            {
-                if unit.text_content().as_deref() != Some(readout.unit) {
-                    unit.set_text_content(Some(readout.unit));
-                }
-            }
-        }
-        for ((element, _, text), written) in texts.into_iter().zip(self.written.iter_mut()) {
+        for ((element, text), written) in texts.into_iter().zip(self.written.iter_mut()) {
             if written != text {
                 element.set_text_content(Some(text));
                 written.clear();
@@ -718,19 +722,48 @@ impl Hands {
             }
         }
         if let Some(panel) = &self.request_panel {
-            let _ = if scene.rates_scaled {
-                panel.set_attribute("data-scaled", "")
-            } else {
-                panel.remove_attribute("data-scaled")
-            };
+            if self.written_scaled != Some(scene.rates_scaled) {
+                let _ = if scene.rates_scaled {
+                    panel.set_attribute("data-scaled", "")
+                } else {
+                    panel.remove_attribute("data-scaled")
+                };
+                self.written_scaled = Some(scene.rates_scaled);
+            }
         }
-        for (view, handle) in scene.handles.iter().zip(&self.handles) {
+        if self.written_handles.len() != scene.handles.len() {
+            self.written_handles = vec![None; scene.handles.len()];
+        }
+        for ((view, handle), written) in scene
+            .handles
+            .iter()
+            .zip(&self.handles)
+            .zip(self.written_handles.iter_mut())
+        {
             let Some(handle) = handle else { continue };
+            if written.as_ref() == Some(view) {
+                continue;
+            }
+            let last = written.take();
+            let changed = |pick: fn(&HandleView) -> &str| {
+                last.as_ref().is_none_or(|last| pick(last) != pick(view))
+            };
+            // Set through the style object, which the page's policy allows;
+            // a `style` attribute would be refused.
             let style = handle.style();
-            let _ = style.set_property("left", &view.left);
-            let _ = style.set_property("top", &view.top);
-            let _ = handle.set_attribute("aria-label", &view.label);
-            handle.set_hidden(!view.shown);
+            if changed(|view| &view.left) {
+                let _ = style.set_property("left", &view.left);
+            }
+            if changed(|view| &view.top) {
+                let _ = style.set_property("top", &view.top);
+            }
+            if changed(|view| &view.label) {
+                let _ = handle.set_attribute("aria-label", &view.label);
+            }
+            if last.as_ref().is_none_or(|last| last.shown != view.shown) {
+                handle.set_hidden(!view.shown);
+            }
+            *written = Some(view.clone());
         }
         self.write_settings(manipulation);
     }
