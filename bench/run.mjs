@@ -7,8 +7,9 @@
 //                      [--updates 90] [--loads 2] [--native view_ns,analyse_ns]
 //                      [--out bench-results/latest.json] [--md bench-results/latest.md]
 //
-// A round loads ours and the baseline (in alternating order) and on each waits for the first
-// complete render, drags the q1 slider and sets `state` programmatically; then it loads each
+// A round loads ours and the baseline (in alternating order), each in its own fresh context,
+// waits for both first complete renders, then drags the q1 slider and sets `state`
+// programmatically on both, in chunks that alternate between the two pages; then it loads each
 // `--loads` more times for first-render samples, and the lesson page once. Every figure is a
 // median; ratios are ours / baseline from the same run, because the machine is noisy and only
 // ratios measured side by side hold. Budgets are checked by reading these figures, never by a
@@ -26,6 +27,9 @@ const LAUNCH_ARGS = [
   '--disable-background-networking', '--disable-component-update', '--disable-sync',
 ];
 const VIEWPORT = { width: 1280, height: 720 };
+/** The drag and the updates are split into this many chunks, alternating the two pages. */
+const DRAG_CHUNKS = 6;
+const UPDATE_CHUNKS = 6;
 /** Longer than the widget's 700 ms live-region delay, with room for a busy machine. */
 const ANNOUNCEMENT_SETTLE_MS = 1500;
 /** The readouts of the default state, which mark the first complete render. */
@@ -149,112 +153,162 @@ const mouse = (cdp, type, x, y, pressed) => cdp.send('Input.dispatchMouseEvent',
   buttons: pressed ? 1 : 0, clickCount: type === 'mouseMoved' ? 0 : 1,
 });
 
-/** Loads one page in a fresh context and measures what the options ask for. */
-async function measure(browser, options, variant, { interact }) {
+/**
+ * Loads one page in a fresh browser context (cold cache) and waits for its first complete
+ * render. Returns the open page, to be driven and then closed with `close()`.
+ */
+async function open(browser, options, variant) {
   const context = await browser.newContext({ viewport: VIEWPORT, deviceScaleFactor: 1 });
-  try {
-    const page = await context.newPage();
-    const errors = [];
-    page.on('pageerror', (error) => errors.push(String(error)));
-    page.on('console', (message) => {
-      if (message.type() === 'error') errors.push(message.text());
-    });
-    await page.addInitScript(firstRenderProbe, DEFAULT_READOUTS);
-    const cdp = await context.newCDPSession(page);
-    const requests = new Map();
-    cdp.on('Network.requestWillBeSent', ({ requestId, request }) => {
-      if (!request.url.startsWith('data:')) requests.set(requestId, { url: request.url, done: false });
-    });
-    cdp.on('Network.responseReceived', ({ requestId, response }) => {
-      const entry = requests.get(requestId);
-      if (entry) entry.status = response.status;
-    });
-    cdp.on('Network.loadingFinished', ({ requestId, encodedDataLength }) => {
-      const entry = requests.get(requestId);
-      if (entry) Object.assign(entry, { wire: encodedDataLength, done: true });
-    });
-    cdp.on('Network.loadingFailed', ({ requestId, errorText }) => {
-      const entry = requests.get(requestId);
-      if (entry) Object.assign(entry, { failed: errorText, done: true });
-    });
-    await cdp.send('Network.enable');
-    await cdp.send('Performance.enable');
+  const page = await context.newPage();
+  const errors = [];
+  page.on('pageerror', (error) => errors.push(String(error)));
+  page.on('console', (message) => {
+    if (message.type() === 'error') errors.push(message.text());
+  });
+  await page.addInitScript(firstRenderProbe, DEFAULT_READOUTS);
+  const cdp = await context.newCDPSession(page);
+  const requests = new Map();
+  cdp.on('Network.requestWillBeSent', ({ requestId, request }) => {
+    if (!request.url.startsWith('data:')) requests.set(requestId, { url: request.url, done: false });
+  });
+  cdp.on('Network.responseReceived', ({ requestId, response }) => {
+    const entry = requests.get(requestId);
+    if (entry) entry.status = response.status;
+  });
+  cdp.on('Network.loadingFinished', ({ requestId, encodedDataLength }) => {
+    const entry = requests.get(requestId);
+    if (entry) Object.assign(entry, { wire: encodedDataLength, done: true });
+  });
+  cdp.on('Network.loadingFailed', ({ requestId, errorText }) => {
+    const entry = requests.get(requestId);
+    if (entry) Object.assign(entry, { failed: errorText, done: true });
+  });
+  await cdp.send('Network.enable');
+  await cdp.send('Performance.enable');
 
-    await page.goto(options.baseUrl + variant.path, { waitUntil: 'load' });
-    let firstRender;
-    for (const deadline = Date.now() + 30_000; ;) {
-      firstRender = await page.evaluate(() => ({ ...window.__bench }));
-      if (firstRender.painted !== null) break;
-      if (Date.now() > deadline) {
-        throw new Error(`${variant.path}: the default readouts never appeared in <${variant.host}>'s shadow root${errors.length ? `; page errors: ${errors.join(' | ')}` : ''}`);
-      }
-      await page.waitForTimeout(50);
+  await page.goto(options.baseUrl + variant.path, { waitUntil: 'load' });
+  let firstRender;
+  for (const deadline = Date.now() + 30_000; ;) {
+    firstRender = await page.evaluate(() => ({ ...window.__bench }));
+    if (firstRender.painted !== null) break;
+    if (Date.now() > deadline) {
+      await context.close();
+      throw new Error(`${variant.path}: the default readouts never appeared in <${variant.host}>'s shadow root${errors.length ? `; page errors: ${errors.join(' | ')}` : ''}`);
     }
-    for (let wait = 0; [...requests.values()].some((r) => !r.done) && wait < 50; wait += 1) {
-      await page.waitForTimeout(100);
-    }
-    const files = [...requests.values()].map((r) => ({
-      path: new URL(r.url).pathname, status: r.status, wire: r.wire, failed: r.failed,
-    }));
-    const bad = files.filter((f) => f.failed || f.status !== 200);
-    if (bad.length) throw new Error(`${variant.path}: requests failed: ${JSON.stringify(bad)}`);
-    const result = { firstRender, files };
-    if (!interact) return result;
+    await page.waitForTimeout(50);
+  }
+  for (let wait = 0; [...requests.values()].some((r) => !r.done) && wait < 50; wait += 1) {
+    await page.waitForTimeout(100);
+  }
+  const files = [...requests.values()].map((r) => ({
+    path: new URL(r.url).pathname, status: r.status, wire: r.wire, failed: r.failed,
+  }));
+  const bad = files.filter((f) => f.failed || f.status !== 200);
+  if (bad.length) {
+    await context.close();
+    throw new Error(`${variant.path}: requests failed: ${JSON.stringify(bad)}`);
+  }
+  return { variant, page, cdp, errors, firstRender, files, close: () => context.close() };
+}
 
-    // Let the page settle (fonts, the resize observer, the first announcement timer).
-    await page.waitForTimeout(800);
-    const host = page.locator(variant.host);
-    await host.evaluate((element) => {
+/** Loads a page, records its first render and transfer, and closes it. */
+async function load(browser, options, variant) {
+  const opened = await open(browser, options, variant);
+  await opened.close();
+  return { firstRender: opened.firstRender, files: opened.files };
+}
+
+const zero = () => Object.fromEntries(METRICS.map(([key]) => [key, 0]));
+const accumulate = (sum, before, after) => {
+  for (const [key] of METRICS) sum[key] += after[key] - before[key];
+};
+const divide = (sum, count) => Object.fromEntries(METRICS.map(([key]) => [key, sum[key] / count]));
+
+/**
+ * Drives ours and the baseline, both open, in chunks that alternate between them (ABBA), so
+ * that each ratio compares work done seconds apart, not a round apart: the drag of the q1
+ * slider and the programmatic updates. Returns each page's figures.
+ */
+async function interact(options, pages, order) {
+  const chunkOrder = (chunk) => (chunk % 2 === 0 ? order : [...order].reverse());
+  const results = {};
+  for (const opened of pages) {
+    const { page, cdp, variant } = opened;
+    await page.locator(variant.host).evaluate((element) => {
       window.__inputs = 0;
       element.addEventListener('input', () => { window.__inputs += 1; });
     });
-
-    // Drag the q1 slider from the left end of its track to the right end, one step a frame.
     const box = await page.locator('#slider-q1').boundingBox();
-    const y = box.y + box.height / 2;
-    const [left, right] = [box.x + 1, box.x + box.width - 1];
-    await mouse(cdp, 'mouseMoved', left, y, false);
+    opened.drag = { y: box.y + box.height / 2, left: box.x + 1, right: box.x + box.width - 1, sum: zero() };
+    await mouse(cdp, 'mouseMoved', opened.drag.left, opened.drag.y, false);
     await nextFrame(cdp);
     await nextFrame(cdp);
-    const dragBefore = await metrics(cdp);
-    await mouse(cdp, 'mousePressed', left, y, true);
-    await nextFrame(cdp);
-    for (let step = 1; step <= options.steps; step += 1) {
-      await mouse(cdp, 'mouseMoved', left + ((right - left) * step) / options.steps, y, true);
-      await nextFrame(cdp);
-    }
-    await mouse(cdp, 'mouseReleased', right, y, true);
-    await nextFrame(cdp);
-    await nextFrame(cdp);
-    const dragAfter = await metrics(cdp);
-    result.drag = perStep(dragBefore, dragAfter, options.steps);
-    result.dragInputs = await page.evaluate(() => window.__inputs);
-    // The live region speaks 700 ms after the last change; let both have spoken.
-    await page.waitForTimeout(ANNOUNCEMENT_SETTLE_MS);
-    result.dragEnd = await markup(page, variant.host);
-
-    // Programmatic updates: `element.state = { q1 }`, one a frame, from −180° to 180°, each
-    // set from an animation-frame callback (so the work counts as script on both pages), then
-    // one more frame for a widget that renders on the next frame.
-    const updateBefore = await metrics(cdp);
-    await host.evaluate((element, count) => new Promise((resolve) => {
-      let i = 0;
-      const tick = () => {
-        element.state = { q1: -180 + (360 * i) / count };
-        i += 1;
-        requestAnimationFrame(i <= count ? tick : () => requestAnimationFrame(() => resolve()));
-      };
-      requestAnimationFrame(tick);
-    }), options.updates);
-    const updateAfter = await metrics(cdp);
-    result.update = perStep(updateBefore, updateAfter, options.updates + 1);
-    await page.waitForTimeout(ANNOUNCEMENT_SETTLE_MS);
-    result.updateEnd = await markup(page, variant.host);
-    if (errors.length) result.errors = errors;
-    return result;
-  } finally {
-    await context.close();
   }
+  // The drag: press at the left end of the track, move to the right end in `steps` moves, one
+  // a frame, release; chunk 0 holds the press and the last chunk the release.
+  const chunks = DRAG_CHUNKS;
+  for (let chunk = 0; chunk < chunks; chunk += 1) {
+    for (const opened of chunkOrder(chunk).map((name) => pages.find((p) => p.variant === VARIANTS[name]))) {
+      const { cdp, drag: { y, left, right, sum } } = opened;
+      const before = await metrics(cdp);
+      if (chunk === 0) {
+        await mouse(cdp, 'mousePressed', left, y, true);
+        await nextFrame(cdp);
+      }
+      const [from, to] = [Math.round((options.steps * chunk) / chunks), Math.round((options.steps * (chunk + 1)) / chunks)];
+      for (let step = from + 1; step <= to; step += 1) {
+        await mouse(cdp, 'mouseMoved', left + ((right - left) * step) / options.steps, y, true);
+        await nextFrame(cdp);
+      }
+      if (chunk === chunks - 1) {
+        await mouse(cdp, 'mouseReleased', right, y, true);
+        await nextFrame(cdp);
+        await nextFrame(cdp);
+      }
+      accumulate(sum, before, await metrics(cdp));
+    }
+  }
+  // The live region speaks 700 ms after the last change; let both have spoken.
+  await new Promise((resolve) => { setTimeout(resolve, ANNOUNCEMENT_SETTLE_MS); });
+  for (const opened of pages) {
+    const { page, variant } = opened;
+    results[variant.label] = {
+      drag: divide(opened.drag.sum, options.steps),
+      dragInputs: await page.evaluate(() => window.__inputs),
+      dragEnd: await markup(page, variant.host),
+    };
+    opened.update = zero();
+  }
+  // Programmatic updates: `element.state = { q1 }` for q1 from −180° to 180° in `updates`
+  // steps, one a frame, each set from an animation-frame callback (so the work counts as
+  // script on both pages), and one more frame for a widget that renders on the next frame.
+  const total = options.updates + 1;
+  for (let chunk = 0; chunk < UPDATE_CHUNKS; chunk += 1) {
+    const [from, to] = [Math.round((total * chunk) / UPDATE_CHUNKS), Math.round((total * (chunk + 1)) / UPDATE_CHUNKS)];
+    for (const opened of chunkOrder(chunk).map((name) => pages.find((p) => p.variant === VARIANTS[name]))) {
+      const before = await metrics(opened.cdp);
+      await opened.page.locator(opened.variant.host).evaluate((element, [start, end, count]) => new Promise((resolve) => {
+        let i = start;
+        const tick = () => {
+          element.state = { q1: -180 + (360 * i) / count };
+          i += 1;
+          requestAnimationFrame(i < end ? tick : () => requestAnimationFrame(() => resolve()));
+        };
+        requestAnimationFrame(tick);
+      }), [from, to, options.updates]);
+      accumulate(opened.update, before, await metrics(opened.cdp));
+    }
+  }
+  await new Promise((resolve) => { setTimeout(resolve, ANNOUNCEMENT_SETTLE_MS); });
+  for (const opened of pages) {
+    const result = results[opened.variant.label];
+    result.update = divide(opened.update, total);
+    result.updateEnd = await markup(opened.page, opened.variant.host);
+    result.firstRender = opened.firstRender;
+    result.files = opened.files;
+    if (opened.errors.length) result.errors = opened.errors;
+  }
+  return results;
 }
 
 /**
@@ -309,6 +363,7 @@ function table(headers, rows) {
 async function main() {
   const options = parseArgs(process.argv.slice(2));
   const started = Date.now();
+  const loadAtStart = os.loadavg()[0];
   const browser = await chromium.launch({ executablePath: CHROMIUM, args: LAUNCH_ARGS });
   const chromiumVersion = browser.version();
   const runs = { ours: [], baseline: [], lesson: [] };
@@ -316,20 +371,27 @@ async function main() {
   const loads = { ours: [], baseline: [], lesson: [] };
   try {
     // One untimed load of each page, so that no variant pays for a cold disk cache.
-    for (const variant of Object.values(VARIANTS)) await measure(browser, options, variant, { interact: false });
+    for (const variant of Object.values(VARIANTS)) await load(browser, options, variant);
     for (let round = 0; round < options.rounds; round += 1) {
       // Alternate which goes first, so neither always runs on a warmer or busier machine.
       const order = round % 2 === 0 ? ['ours', 'baseline'] : ['baseline', 'ours'];
-      for (const name of order) {
-        runs[name].push(await measure(browser, options, VARIANTS[name], { interact: true }));
-        loads[name].push(runs[name].at(-1).firstRender);
-      }
-      for (let load = 0; load < options.loads; load += 1) {
+      const pages = [];
+      try {
         for (const name of order) {
-          loads[name].push((await measure(browser, options, VARIANTS[name], { interact: false })).firstRender);
+          pages.push(await open(browser, options, VARIANTS[name]));
+          loads[name].push(pages.at(-1).firstRender);
         }
+        // Let both settle (fonts, the resize observer, the first announcement timer).
+        await new Promise((resolve) => { setTimeout(resolve, 800); });
+        const results = await interact(options, pages, order);
+        for (const name of order) runs[name].push(results[name]);
+      } finally {
+        for (const opened of pages) await opened.close();
       }
-      runs.lesson.push(await measure(browser, options, VARIANTS.lesson, { interact: false }));
+      for (let extra = 0; extra < options.loads; extra += 1) {
+        for (const name of order) loads[name].push((await load(browser, options, VARIANTS[name])).firstRender);
+      }
+      runs.lesson.push(await load(browser, options, VARIANTS.lesson));
       loads.lesson.push(runs.lesson.at(-1).firstRender);
       const [o, b] = [runs.ours.at(-1), runs.baseline.at(-1)];
       console.log(`    round ${round + 1}/${options.rounds}: first render ${fmt(o.firstRender.painted, 1)} / ${fmt(b.firstRender.painted, 1)} ms, `
@@ -425,7 +487,8 @@ async function main() {
     + `${errors.length ? `\n\nPage errors: ${errors.join(' | ')}` : ''}\n`);
   const header = `Chromium ${chromiumVersion}, ${os.cpus().length} × ${os.cpus()[0]?.model ?? 'CPU'}, Node ${process.version}; `
     + `${options.rounds} rounds, ${options.steps}-step drag, ${options.updates} updates, viewport ${VIEWPORT.width}×${VIEWPORT.height}; `
-    + `${new Date().toISOString()}; ${((Date.now() - started) / 1000).toFixed(0)} s.`;
+    + `${new Date().toISOString()}; ${((Date.now() - started) / 1000).toFixed(0)} s; `
+    + `load average ${loadAtStart.toFixed(1)} at the start, ${os.loadavg()[0].toFixed(1)} at the end.`;
   const report = `${header}\n\n${sections.join('\n')}`;
   console.log(`\n${report}`);
 
@@ -433,6 +496,7 @@ async function main() {
   writeFileSync(options.out, `${JSON.stringify({
     date: new Date().toISOString(), chromium: chromiumVersion, node: process.version,
     cpus: os.cpus().length, cpuModel: os.cpus()[0]?.model, viewport: VIEWPORT,
+    loadAverage: { start: loadAtStart, end: os.loadavg()[0] },
     config: { rounds: options.rounds, steps: options.steps, updates: options.updates, loads: options.loads },
     transfer, figures, native, budgets, sameMarkup, markupDifference, errors,
   }, null, 2)}\n`);
