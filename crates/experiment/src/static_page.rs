@@ -24,9 +24,27 @@ pub fn render_static(controls: &Controls) -> Result<String, kinematics::InputErr
         out.push_str(&render_svg(spec, plot));
         out.push_str(&render_legend(spec));
         out.push_str(&format!(
-            "<p class=\"static-description\">{}</p>\n</figure>\n",
+            "<p class=\"static-description\">{}</p>\n",
             escape(&plot.description)
         ));
+        out.push_str(&format!(
+            "<table class=\"static-data\">\n<caption>{}: plotted values</caption>\n<tr>",
+            escape(spec.title)
+        ));
+        for column in spec.table_columns {
+            out.push_str(&format!("<th scope=\"col\">{}</th>", escape(column)));
+        }
+        out.push_str("</tr>\n");
+        for row in &plot.table {
+            out.push_str("<tr>");
+            for (index, cell) in row.iter().enumerate() {
+                let tag = if index == 0 { "th" } else { "td" };
+                let scope = if index == 0 { " scope=\"row\"" } else { "" };
+                out.push_str(&format!("<{tag}{scope}>{}</{tag}>", escape(cell)));
+            }
+            out.push_str("</tr>\n");
+        }
+        out.push_str("</table>\n</figure>\n");
     }
     out.push_str(
         "</div>\n<table class=\"static-jacobian\">\n<caption>Jacobian J (m/rad)</caption>\n",

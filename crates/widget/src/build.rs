@@ -33,6 +33,8 @@ pub(crate) struct Elements {
 pub(crate) struct PlotElements {
     pub(crate) description: Element,
     pub(crate) marks: Vec<Element>,
+    /// The data table's cells, row by row, in scene order.
+    pub(crate) table_cells: Vec<Element>,
 }
 
 /// Which parts of the widget an embedder asked for.
@@ -95,6 +97,7 @@ pub(crate) fn build(
         plot_elements.push(PlotElements {
             description: one(&format!("#description-{}", spec.key))?,
             marks: all(&format!("svg.plot-{} [data-key]", spec.key))?,
+            table_cells: all(&format!("table.plot-data-{} tbody [data-cell]", spec.key))?,
         });
     }
     Ok(Elements {
@@ -188,8 +191,27 @@ fn markup(plots: &[PlotScene], readouts: &[Readout], parts: &Parts) -> String {
                 escape(entry.label)
             ));
         }
+        // The same values as a table, for readers who would rather read than look.
         out.push_str(&format!(
-            "</ul><p class=\"visually-hidden\" id=\"description-{key}\"></p></figure>"
+            "</ul><details class=\"plot-data\"><summary>Values as a table</summary>\
+             <table class=\"plot-data-{key}\"><caption>{}: plotted values</caption><thead><tr>",
+            escape(spec.title)
+        ));
+        for column in spec.table_columns {
+            out.push_str(&format!("<th scope=\"col\">{}</th>", escape(column)));
+        }
+        out.push_str("</tr></thead><tbody>");
+        for row in &plot.table {
+            out.push_str("<tr>");
+            for index in 0..row.len() {
+                let tag = if index == 0 { "th scope=\"row\"" } else { "td" };
+                let close = if index == 0 { "th" } else { "td" };
+                out.push_str(&format!("<{tag} data-cell></{close}>"));
+            }
+            out.push_str("</tr>");
+        }
+        out.push_str(&format!(
+            "</tbody></table></details><p class=\"visually-hidden\" id=\"description-{key}\"></p></figure>"
         ));
     }
     out.push_str("</div></div>");

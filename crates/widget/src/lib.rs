@@ -72,6 +72,9 @@ struct Inner {
     /// Each number field's value when the current edit began, restored if the
     /// edit ends in text that is not a number.
     edit_origin: [Option<f64>; 5],
+    /// Sliders moved since the last render, whose number field and spoken
+    /// value still need writing.
+    dragged: [bool; 5],
     announced: String,
     pending_announcement: String,
     listeners: Vec<Listener>,
@@ -182,6 +185,7 @@ impl Widget {
             user_change: false,
             announce_timer: None,
             edit_origin: [None; 5],
+            dragged: [false; 5],
             announced: String::new(),
             pending_announcement: String::new(),
             listeners: Vec::new(),
@@ -381,8 +385,9 @@ fn attach_listeners(inner: &Rc<RefCell<Inner>>) -> Result<(), JsValue> {
                 let mut state = inner.borrow_mut();
                 state.controls = controls;
                 state.user_change = true;
-                state.write_number(id);
-                state.write_value_text(id);
+                // Written with the next render, so a burst of input events
+                // costs one write per frame, not one per event.
+                state.dragged[id.index()] = true;
             }
             schedule_frame(&inner);
         })?);
@@ -485,6 +490,12 @@ fn render(inner: &Rc<RefCell<Inner>>) {
     let fire_change = {
         let mut state = inner.borrow_mut();
         state.frame_pending = false;
+        for id in ControlId::ALL {
+            if std::mem::take(&mut state.dragged[id.index()]) {
+                state.write_number(id);
+                state.write_value_text(id);
+            }
+        }
         manipulate::settle(&mut state);
         match view_with(&state.controls, &state.view_options) {
             Ok(scene) => state.apply(&scene),
@@ -547,26 +558,32 @@ impl Inner {
     /// Writes a scene into the elements, skipping values that did not change.
     fn apply(&mut self, scene: &Scene) {
         let elements = &self.elements;
-        let texts = scene
-            .jacobian
-            .iter()
-            .flatten()
-            .zip(&elements.jacobian)
-            .chain(
-                scene
-                    .readouts
-                    .iter()
-                    .map(|readout| &readout.value)
-                    .zip(&elements.readouts),
-            )
-            .chain(std::iter::once((&scene.status, &elements.status)))
-            .chain(
-                scene
-                    .plots
-                    .iter()
-                    .map(|plot| &plot.description)
-                    .zip(elements.plots.iter().map(|plot| &plot.description)),
-            );
+        let texts =
+            scene
+                .jacobian
+                .iter()
+                .flatten()
+                .zip(&elements.jacobian)
+                .chain(
+                    scene
+                        .readouts
+                        .iter()
+                        .map(|readout| &readout.value)
+                        .zip(&elements.readouts),
+                )
+                .chain(std::iter::once((&scene.status, &elements.status)))
+                .chain(
+                    scene
+                        .plots
+                        .iter()
+                        .map(|plot| &plot.description)
+                        .zip(elements.plots.iter().map(|plot| &plot.description)),
+                )
+                .chain(scene.plots.iter().zip(&elements.plots).flat_map(
+                    |(plot, plot_elements)| {
+                        plot.table.iter().flatten().zip(&plot_elements.table_cells)
+                    },
+                ));
         for (index, (text, element)) in texts.enumerate() {
             if self.cache.texts.len() <= index {
                 self.cache.texts.push(String::from("\u{0}"));

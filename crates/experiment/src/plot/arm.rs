@@ -10,7 +10,7 @@ use kinematics::format::{fixed, pair};
 use super::axes::Frame;
 use super::manipulation;
 use super::path::{PathSink, SvgPath};
-use super::{LegendEntry, Mark, PlotScene, PlotSpec, Swatch, Tag, px};
+use super::{LegendEntry, Mark, PlotScene, PlotSpec, Swatch, Tag, point_row, px};
 use crate::analysis::Analysis;
 use crate::controls::ControlId;
 use crate::options::Overlay;
@@ -19,6 +19,7 @@ use crate::options::Overlay;
 pub const SPEC: PlotSpec = PlotSpec {
     key: "arm",
     title: "Arm and step positions (m)",
+    table_columns: &["Point", "x (m)", "y (m)"],
     legend: &[
         LegendEntry {
             class: "mark-link",
@@ -247,7 +248,18 @@ fn scene(analysis: &Analysis) -> PlotScene {
         }
     }
     description.push_str(&manipulation::arm_description(analysis));
-    PlotScene { description, marks }
+    let table = vec![
+        point_row("Shoulder", DVec2::ZERO),
+        point_row("Elbow", analysis.elbow),
+        point_row("Current tip", analysis.tip),
+        point_row("Linear prediction", step.linear),
+        point_row("Exact step", step.exact),
+    ];
+    PlotScene {
+        description,
+        marks,
+        table,
+    }
 }
 
 fn line(key: &'static str, class: &'static str, from: DVec2, to: DVec2) -> Mark {

@@ -19,6 +19,7 @@ use crate::readouts::slope_text;
 pub const SPEC: PlotSpec = PlotSpec {
     key: "convergence",
     title: "Step error against step duration (m)",
+    table_columns: &["Step duration Δt (s)", "Step error (m)"],
     legend: &[
         LegendEntry {
             class: "mark-curve",
@@ -121,9 +122,25 @@ fn scene(analysis: &Analysis) -> PlotScene {
             .shown(!has_curve),
     ]);
 
+    // The decades, then the current step, read off the same curve.
+    let mut table: Vec<Vec<String>> = [0.001, 0.01, 0.1, 1.0]
+        .iter()
+        .map(|&at| {
+            let nearest = samples
+                .iter()
+                .min_by(|a, b| (a.duration - at).abs().total_cmp(&(b.duration - at).abs()));
+            let error = nearest.map_or(0.0, |sample| sample.error);
+            vec![fixed(at, 3), error_text(error)]
+        })
+        .collect();
+    table.push(vec![
+        format!("{duration_text} (current)"),
+        error_text(error),
+    ]);
     PlotScene {
         description: describe(analysis, &frame, has_curve, current_shown),
         marks,
+        table,
     }
 }
 

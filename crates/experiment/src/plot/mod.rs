@@ -135,6 +135,9 @@ pub struct PlotScene {
     pub description: String,
     /// The marks, always the same keys in the same order.
     pub marks: Vec<Mark>,
+    /// The plotted values as table rows, a header cell then one cell per
+    /// column of [`PlotSpec::table_columns`]; always the same number of rows.
+    pub table: Vec<Vec<String>>,
 }
 
 /// What never changes about a plot, and how to draw its scene.
@@ -146,12 +149,20 @@ pub struct PlotSpec {
     pub title: &'static str,
     /// The legend entries.
     pub legend: &'static [LegendEntry],
+    /// Column headings of the plot's data table, the first over the row headers.
+    pub table_columns: &'static [&'static str],
     /// Draws the plot for a state.
     pub scene: fn(&Analysis) -> PlotScene,
 }
 
 /// Every plot, in display order.
 pub const PLOTS: [PlotSpec; 3] = [arm::SPEC, velocity::SPEC, convergence::SPEC];
+
+/// A table row for a point or vector: its name, then x and y to three decimals.
+pub(crate) fn point_row(label: &str, point: kinematics::DVec2) -> Vec<String> {
+    use kinematics::format::fixed;
+    vec![label.to_owned(), fixed(point.x, 3), fixed(point.y, 3)]
+}
 
 /// A coordinate in SVG user units, two decimals (a hundredth of a pixel or so).
 pub(crate) fn px(value: f64) -> String {

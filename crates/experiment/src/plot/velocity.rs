@@ -9,7 +9,7 @@ use kinematics::{DVec2, Singularity};
 use super::axes::Frame;
 use super::manipulation;
 use super::path::{PointList, arrow_head};
-use super::{LegendEntry, Mark, PlotScene, PlotSpec, Swatch, Tag, px};
+use super::{LegendEntry, Mark, PlotScene, PlotSpec, Swatch, Tag, point_row, px};
 use crate::analysis::Analysis;
 use crate::options::Overlay;
 
@@ -17,6 +17,7 @@ use crate::options::Overlay;
 pub const SPEC: PlotSpec = PlotSpec {
     key: "velocity",
     title: "Velocity contributions (m/s)",
+    table_columns: &["Arrow", "vₓ (m/s)", "vᵧ (m/s)"],
     legend: &[
         LegendEntry {
             class: "mark-shoulder",
@@ -136,7 +137,16 @@ fn scene(analysis: &Analysis) -> PlotScene {
         ));
     }
     description.push_str(&manipulation::velocity_description(analysis));
-    PlotScene { description, marks }
+    let table = vec![
+        point_row("Shoulder contribution", analysis.contributions.shoulder),
+        point_row("Elbow contribution", analysis.contributions.elbow),
+        point_row("Sum: tip velocity", analysis.velocity),
+    ];
+    PlotScene {
+        description,
+        marks,
+        table,
+    }
 }
 
 /// The line through the origin along the one reachable direction, across the
