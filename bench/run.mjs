@@ -449,9 +449,9 @@ async function main() {
   const budgets = [
     check('embed page, gzip total', transfer.ours.total.gzip, BUDGETS.embedGzip, `${transfer.ours.total.gzip} B ≤ 40 KB (40 000 B)`),
     check('wasm, gzip', wasm?.gzip ?? NaN, BUDGETS.wasmGzip, `${wasm?.gzip} B ≤ 30 KB (30 000 B)`),
-    check('first complete render vs baseline', figures.firstRender.ratio, BUDGETS.firstRenderRatio, `${fmt(figures.firstRender.ratio, 2)}× ≤ 1.00×`),
-    check('drag, script per input vs baseline', figures.drag_script.ratio, BUDGETS.dragScriptRatio, `${fmt(figures.drag_script.ratio, 2)}× ≤ 1.20×`),
-    check('drag, task per input vs baseline', figures.drag_task.ratio, BUDGETS.dragTaskRatio, `${fmt(figures.drag_task.ratio, 2)}× ≤ 1.10×`),
+    check('first complete render vs baseline', figures.firstRender.ratio, BUDGETS.firstRenderRatio, `${fmt(figures.firstRender.ratio, 3)}× ≤ 1.000×`),
+    check('drag, script per input vs baseline', figures.drag_script.ratio, BUDGETS.dragScriptRatio, `${fmt(figures.drag_script.ratio, 3)}× ≤ 1.200×`),
+    check('drag, task per input vs baseline', figures.drag_task.ratio, BUDGETS.dragTaskRatio, `${fmt(figures.drag_task.ratio, 3)}× ≤ 1.100×`),
     check('one view-model update, native', native?.viewNs ?? NaN, BUDGETS.nativeUpdateNs, native ? `${fmt(native.viewNs / 1000, 2)} µs ≤ 20 µs` : 'not measured'),
   ];
 
