@@ -97,7 +97,10 @@ pub(crate) fn build(
         plot_elements.push(PlotElements {
             description: one(&format!("#description-{}", spec.key))?,
             marks: all(&format!("svg.plot-{} [data-key]", spec.key))?,
-            table_cells: all(&format!("table.plot-data-{} tbody [data-cell]", spec.key))?,
+            table_cells: all(&format!(
+                "table.plot-data-{} tbody [data-plot-cell]",
+                spec.key
+            ))?,
         });
     }
     Ok(Elements {
@@ -106,7 +109,7 @@ pub(crate) fn build(
         numbers: inputs("input.number")?,
         preset_buttons,
         reset_button: one("button[data-preset=\"reset\"]")?,
-        jacobian: all("td[data-cell]")?,
+        jacobian: all("table.jacobian td[data-cell]")?,
         readouts: all("span[data-readout]")?,
         status: one(".status")?,
         live: one("[data-role=\"announcement\"]")?,
@@ -206,7 +209,7 @@ fn markup(plots: &[PlotScene], readouts: &[Readout], parts: &Parts) -> String {
             for index in 0..row.len() {
                 let tag = if index == 0 { "th scope=\"row\"" } else { "td" };
                 let close = if index == 0 { "th" } else { "td" };
-                out.push_str(&format!("<{tag} data-cell></{close}>"));
+                out.push_str(&format!("<{tag} data-plot-cell></{close}>"));
             }
             out.push_str("</tr>");
         }
