@@ -40,20 +40,20 @@ const READOUTS = [
   ['slope', 'Error slope at Δt (log-log)', ''],
 ];
 const PLOTS = [
-  { key: 'arm', title: 'Arm and step positions (m)', legend: [
+  { key: 'arm', title: 'Arm and step positions (m)', columns: ['Point', 'x (m)', 'y (m)'], legend: [
     ['mark-link', 'Links and joints', 'line'], ['mark-tip', 'Current tip', 'dot'],
     ['mark-linear', 'Linear prediction f(q) + JΔq', 'open'], ['mark-exact', 'Exact step f(q + Δq)', 'filled'],
     ['mark-ellipse', 'Velocity ellipse: J × every unit rate pair, over 0.5 s', 'line'],
     ['mark-path-exact', 'Exact tip path during the step', 'line'],
     ['mark-path-linear', 'Linear path f(q) + J q̇ t (dashed)', 'line'],
   ] },
-  { key: 'velocity', title: 'Velocity contributions (m/s)', legend: [
+  { key: 'velocity', title: 'Velocity contributions (m/s)', columns: ['Arrow', 'vₓ (m/s)', 'vᵧ (m/s)'], legend: [
     ['mark-shoulder', 'Shoulder: column 1 × q̇₁ (dashed)', 'line'],
     ['mark-elbow', 'Elbow: column 2 × q̇₂ (dotted)', 'line'],
     ['mark-sum', 'Sum: tip velocity (solid)', 'line'],
     ['mark-reachable', 'Rank 1: the only line velocities can lie on', 'line'],
   ] },
-  { key: 'convergence', title: 'Step error against step duration (m)', legend: [
+  { key: 'convergence', title: 'Step error against step duration (m)', columns: ['Step duration Δt (s)', 'Step error (m)'], legend: [
     ['mark-curve', 'Step error ‖p_exact − p_linear‖ (solid)', 'line'],
     ['mark-reference', 'Slope 2 through the current point, error ∝ Δt² (wide band)', 'line'],
     ['mark-current', 'Current Δt', 'dot'],
@@ -283,6 +283,7 @@ const line = (cls, key, a, b, visible) => mark('line', cls, key, [['x1', px(a[0]
 const circle = (cls, key, c, r, visible) => mark('circle', cls, key, [['cx', px(c[0])], ['cy', px(c[1])], ['r', px(r)]], visible);
 const square = (cls, key, c, h) => mark('rect', cls, key, [['x', px(c[0] - h)], ['y', px(c[1] - h)], ['width', px(2 * h)], ['height', px(2 * h)]]);
 const path = (points, close) => points.map((p, i) => `${i ? 'L' : 'M'}${px(p[0])} ${px(p[1])}`).join(' ') + (close ? ' Z' : '');
+const pointRow = ([label, p]) => [label, fixed(p[0], 3), fixed(p[1], 3)];
 const drawn = (v) => Math.abs(v[0]) >= 5e-4 || Math.abs(v[1]) >= 5e-4;
 
 function niceAtLeast(value, mantissas) {
@@ -419,10 +420,11 @@ function armPlot(s, fraction) {
     ? ` The velocity ellipse at the tip has collapsed to a segment along ${pair(el.axes[0], 3)}: σ₁ = ${fixed(el.values[0], 3)} and σ₂ = 0 m/rad, so no rates move the tip across it.`
     : ` The velocity ellipse at the tip, J applied to every rate pair of length 1 rad/s and drawn over ${fixed(ELLIPSE_SECONDS, 1)} s, has semi-axes σ₁ = ${fixed(el.values[0], 3)} and σ₂ = ${fixed(el.values[1], 3)} m/rad, the longer along ${pair(el.axes[0], 3)}.`;
   description += ' The exact tip path runs from the tip to the exact step beside the straight dashed path of the linear prediction.';
+  const table = [['Shoulder', [0, 0]], ['Elbow', s.elbow], ['Current tip', s.tip], ['Linear prediction', st.linear], ['Exact step', st.exact]];
   if (moved) {
     description += ` The arm is drawn ${fixed(s.time, 2)} s into the step, its tip at ${pair(s.tipNow, 3)} where the linear model says ${pair(s.linearNow, 3)}; the arm at the start is drawn faint.`;
   }
-  return [description, marks];
+  return [description, marks, table.map(pointRow)];
 }
 
 function velocityPlot(s) {
@@ -448,10 +450,11 @@ function velocityPlot(s) {
   );
   const describe = (v) => (drawn(v) ? `${pair(v, 3)} m/s` : `${pair(v, 3)} m/s (zero, no arrow)`);
   let description = `Velocity contributions in metres per second, axes from ${f.range} on both vₓ and vᵧ. Shoulder contribution ${describe(vectors[0])}, elbow contribution ${describe(vectors[1])}, their sum, the tip velocity, ${describe(vectors[2])}; speed ${fixed(len(s.velocity), 3)} m/s.`;
+  const table = [['Shoulder contribution', vectors[0]], ['Elbow contribution', vectors[1]], ['Sum: tip velocity', vectors[2]]];
   if (nullSpace) {
     description += ` At this singular pose every tip velocity lies on the dashed line along ${pair(nullSpace.reachable, 3)}; the null-space rates ${pair(nullSpace.nullRates, 3)} rad/s, and any multiple of them, give zero velocity.`;
   }
-  return [description, marks];
+  return [description, marks, table.map(pointRow)];
 }
 
 /** Log-log axes: Δt from 10⁻³ to 1 s, whole decades of error fitted to the data. */
@@ -517,14 +520,21 @@ function convergencePlot(s) {
     mark('text', 'plot-note plot-note-end', 'slope-note', [['x', px(bottomRight[0] - 6)], ['y', px(bottomRight[1] - 8)]], true, `slope at Δt = ${fixed(dt, 2)} s: ${s.slope}`),
     mark('text', 'plot-note plot-note-centre', 'note', [['x', px(centre[0])], ['y', px(centre[1])]], !hasCurve, note),
   );
+  const errorText = (e) => (e >= 1e-4 ? fixed(e, 6) : scientific(e, 2));
+  // The decades, then the current step, read off the same curve.
+  const table = [0.001, 0.01, 0.1, 1].map((at) => {
+    let nearest = s.samples[0];
+    for (const sample of s.samples) if (Math.abs(sample[0] - at) < Math.abs(nearest[0] - at)) nearest = sample;
+    return [fixed(at, 3), errorText(nearest[1])];
+  });
+  table.push([`${fixed(dt, 2)} (current)`, errorText(error)]);
   const axes = `Step error against step duration on log-log axes: Δt from 0.001 to 1 s, error from ${powerOfTen(f.yLow)} to ${powerOfTen(f.yHigh)} m.`;
   if (!hasCurve) {
     const why = s.slope === 'none: rates are zero'
       ? 'Both rates are zero, so the joints do not move and the error is zero at every Δt; there is no curve to draw.'
       : `The joints move, but the linear prediction stays within ${powerOfTen(-12)} m of the exact step at every Δt, so there is no curve to draw.`;
-    return [`${axes} ${why}`, marks];
+    return [`${axes} ${why}`, marks, table];
   }
-  const errorText = (e) => (e >= 1e-4 ? fixed(e, 6) : scientific(e, 2));
   const span = `The error grows from ${errorText(s.samples[0][1])} m at 0.001 s to ${errorText(s.samples[60][1])} m at 1 s.`;
   let currentText;
   if (currentShown) {
@@ -535,7 +545,7 @@ function convergencePlot(s) {
   } else {
     currentText = `The current Δt = ${fixed(dt, 2)} s is off the axis, so no point is marked; the band of slope 2 starts from the curve at 0.001 s.`;
   }
-  return [`${axes} ${span} ${currentText}`, marks];
+  return [`${axes} ${span} ${currentText}`, marks, table];
 }
 
 const scenes = (s, fraction) => [armPlot(s, fraction), velocityPlot(s), convergencePlot(s)];
@@ -550,7 +560,7 @@ const MOTION = '<div class="motion" role="group" aria-labelledby="motion-label">
   + '<p class="motion-note" hidden>Play is off because your system asks for reduced motion; drag the slider to move through the step.</p></div>';
 
 /** The widget's structure as one markup string: fixed text only, values are set later. */
-function markup(plotMarks) {
+function markup(plotScenes) {
   let out = '<p class="notice" role="status" hidden></p><div class="layout"><div class="panel">'
     + '<fieldset class="controls"><legend>Joint angles, rates and step</legend>';
   for (const c of CONTROLS) {
@@ -565,12 +575,18 @@ function markup(plotMarks) {
   PLOTS.forEach((plot, p) => {
     out += `<figure class="plot-figure" data-plot="${plot.key}"><figcaption class="plot-title" id="caption-${plot.key}">${plot.title}</figcaption>`
       + `<svg class="plot plot-${plot.key}" viewBox="0 0 320 320" role="img" aria-labelledby="caption-${plot.key}" aria-describedby="description-${plot.key}">`;
-    for (const m of plotMarks[p]) out += `<${m.tag} class="${m.cls}" data-key="${m.key}"></${m.tag}>`;
+    const [, marks, table] = plotScenes[p];
+    for (const m of marks) out += `<${m.tag} class="${m.cls}" data-key="${m.key}"></${m.tag}>`;
     out += `</svg>${p === 0 ? MOTION : ''}<ul class="legend">`;
     for (const [cls, label, swatch] of plot.legend) {
       out += `<li><svg class="swatch" viewBox="0 0 24 12" aria-hidden="true">${SWATCHES[swatch](cls)}</svg><span>${label}</span></li>`;
     }
-    out += `</ul><p class="visually-hidden" id="description-${plot.key}"></p></figure>`;
+    // The same values as a table, for readers who would rather read than look.
+    out += `</ul><details class="plot-data"><summary>Values as a table</summary><table class="plot-data-${plot.key}"><caption>${plot.title}: plotted values</caption><thead><tr>`;
+    for (const column of plot.columns) out += `<th scope="col">${column}</th>`;
+    out += '</tr></thead><tbody>';
+    for (const row of table) out += `<tr>${row.map((_, i) => (i === 0 ? '<th scope="row" data-plot-cell></th>' : '<td data-plot-cell></td>')).join('')}</tr>`;
+    out += `</tbody></table></details><p class="visually-hidden" id="description-${plot.key}"></p></figure>`;
   });
   out += '</div></div><div class="readouts"><table class="jacobian"><caption>Jacobian J (m/rad)</caption>'
     + '<thead><tr><td></td><th scope="col">∂/∂q₁</th><th scope="col">∂/∂q₂</th></tr></thead><tbody>';
@@ -607,7 +623,7 @@ class BaselineArm extends HTMLElement {
     widget.setAttribute('part', 'widget');
     root.append(widget);
     const first = analyse(this.values, 0);
-    widget.innerHTML = markup(scenes(first, 0).map(([, marks]) => marks));
+    widget.innerHTML = markup(scenes(first, 0));
     this.find(widget);
     this.listen();
     this.syncInputs();
@@ -622,8 +638,9 @@ class BaselineArm extends HTMLElement {
     this.numbers = all('input.number');
     this.presetButtons = PRESETS.map(([key]) => widget.querySelector(`button[data-preset="${key}"]`));
     this.reset = widget.querySelector('button[data-preset="reset"]');
-    this.nodes = [...all('td[data-cell]'), ...all('span[data-readout]'), widget.querySelector('.status'),
-      ...PLOTS.map((plot) => widget.querySelector(`#description-${plot.key}`))];
+    this.nodes = [...all('table.jacobian td[data-cell]'), ...all('span[data-readout]'), widget.querySelector('.status'),
+      ...PLOTS.map((plot) => widget.querySelector(`#description-${plot.key}`)),
+      ...PLOTS.flatMap((plot) => all(`table.plot-data-${plot.key} tbody [data-plot-cell]`))];
     this.marks = PLOTS.map((plot) => all(`svg.plot-${plot.key} [data-key]`));
     this.live = widget.querySelector('[data-role="announcement"]');
     this.scrub = widget.querySelector('.motion-scrub');
@@ -738,6 +755,7 @@ class BaselineArm extends HTMLElement {
     const texts = [
       fixed(s.col0[0], 3), fixed(s.col1[0], 3), fixed(s.col0[1], 3), fixed(s.col1[1], 3),
       ...readoutTexts(s), statusSentence(s), ...plots.map(([description]) => description),
+      ...plots.flatMap(([, , table]) => table.flat()),
     ];
     texts.forEach((text, index) => {
       if (this.texts[index] !== text) {
