@@ -224,7 +224,7 @@ async function widgetFocusables(widget: Locator): Promise<number[]> {
       .map((node, index) => ({ node: node as HTMLElement, index }))
       .filter(({ node }) => {
         const focusable =
-          node.matches('input, button, select, textarea, a[href], [tabindex]') &&
+          node.matches('input, button, select, textarea, a[href], summary, [tabindex]') &&
           !(node as HTMLInputElement).disabled &&
           node.tabIndex >= 0;
         return focusable && node.checkVisibility({ visibilityProperty: true });

@@ -63,7 +63,7 @@ async function expectStaticPicture(page: Page): Promise<void> {
       value,
     );
   }
-  const cells = await picture.locator('table td').allTextContents();
+  const cells = await picture.locator('table.static-jacobian td').allTextContents();
   expect(cells.filter((text) => text.trim() !== '')).toEqual(DEFAULT_FIGURES.jacobian.flat());
 }
 
