@@ -81,8 +81,8 @@ function parseArgs(argv) {
     if (!Number.isInteger(options[key]) || options[key] < (key === 'loads' ? 0 : 1)) throw new Error(`--${key}: not a valid count`);
   }
   if (options.native) {
-    const [viewNs, analyseNs] = options.native.split(',').map(Number);
-    options.native = { viewNs, analyseNs };
+    const [viewNs, analyseNs, viewCpuNs, analyseCpuNs] = options.native.split(',').map(Number);
+    options.native = { viewNs, analyseNs, viewCpuNs, analyseCpuNs };
   }
   return options;
 }
@@ -452,7 +452,13 @@ async function main() {
     check('first complete render vs baseline', figures.firstRender.ratio, BUDGETS.firstRenderRatio, `${fmt(figures.firstRender.ratio, 3)}× ≤ 1.000×`),
     check('drag, script per input vs baseline', figures.drag_script.ratio, BUDGETS.dragScriptRatio, `${fmt(figures.drag_script.ratio, 3)}× ≤ 1.200×`),
     check('drag, task per input vs baseline', figures.drag_task.ratio, BUDGETS.dragTaskRatio, `${fmt(figures.drag_task.ratio, 3)}× ≤ 1.100×`),
-    check('one view-model update, native', native?.viewNs ?? NaN, BUDGETS.nativeUpdateNs, native ? `${fmt(native.viewNs / 1000, 2)} µs ≤ 20 µs` : 'not measured'),
+    // CPU time where the native bench could read it: wall-clock time grows with the load.
+    (() => {
+      const cpu = Number.isFinite(native?.viewCpuNs);
+      const value = cpu ? native.viewCpuNs : native?.viewNs ?? NaN;
+      const text = native ? `${fmt(value / 1000, 2)} µs ${cpu ? 'CPU time' : 'wall clock'} ≤ 20 µs` : 'not measured';
+      return check('one view-model update, native', value, BUDGETS.nativeUpdateNs, text);
+    })(),
   ];
 
   const sections = [];
@@ -475,10 +481,10 @@ async function main() {
     + 'ratio = median of ours / median of the baseline; side-by-side ratios = the smallest and largest ratio of two samples taken in the same round.\n\n'
     + `${table(['figure', 'ours', 'baseline', 'ratio', 'side-by-side ratios'], timeRows)}\n`);
   if (native) {
-    sections.push(`### Native view model (cargo bench -p experiment --bench update)\n\n${table(['figure', 'ns'], [
-      ['experiment::view, one update', fmt(native.viewNs, 0)],
-      ['experiment::analyse only (the maths, no text)', fmt(native.analyseNs, 0)],
-      ['ratio view / analyse', `${fmt(native.viewNs / native.analyseNs, 1)}×`],
+    sections.push(`### Native view model (cargo bench -p experiment --bench update)\n\n${table(['figure', 'wall clock, median ns', 'CPU time, ns'], [
+      ['experiment::view, one update', fmt(native.viewNs, 0), fmt(native.viewCpuNs, 0)],
+      ['experiment::analyse only (the maths, no text)', fmt(native.analyseNs, 0), fmt(native.analyseCpuNs, 0)],
+      ['ratio view / analyse', `${fmt(native.viewNs / native.analyseNs, 1)}×`, `${fmt(native.viewCpuNs / native.analyseCpuNs, 1)}×`],
     ])}\n`);
   }
   sections.push(`### Budgets\n\n${budgets.map((b) => `- ${b.met ? 'met' : '**NOT MET**'}: ${b.label}: ${b.text}`).join('\n')}\n`);

@@ -4,10 +4,12 @@
 //!
 //! Std only, no benchmark framework: `cargo bench -p experiment --bench update` (or
 //! `cargo xtask bench`, which reads the last line). Batches of the two alternate, so both see
-//! the same machine; the figure is the median over batches of the mean time per update.
+//! the same machine; the wall-clock figure is the median over batches of the mean time per
+//! update. On Linux a second figure is the thread's CPU time per update over a longer run
+//! (from `/proc/thread-self/stat`), which does not grow when other processes hold the core.
 
 use std::hint::black_box;
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 use experiment::{ControlId, Controls, analyse, view};
 
@@ -53,7 +55,59 @@ fn main() {
          (view / analyse = {:.1}x)",
         view_median / analyse_median
     );
-    println!("bench-native view_ns={view_median:.1} analyse_ns={analyse_median:.1}");
+    let mut line = format!("bench-native view_ns={view_median:.1} analyse_ns={analyse_median:.1}");
+    if let (Some(view_cpu), Some(analyse_cpu)) = (
+        cpu_per_update(&states, run_view),
+        cpu_per_update(&states, run_analyse),
+    ) {
+        println!(
+            "CPU time per update:          view {view_cpu:.0} ns, analyse {analyse_cpu:.0} ns \
+             (this thread's user + system time over {CPU_RUN:?} of each)"
+        );
+        line.push_str(&format!(
+            " view_cpu_ns={view_cpu:.1} analyse_cpu_ns={analyse_cpu:.1}"
+        ));
+    }
+    println!("{line}");
+}
+
+/// How long each function runs for the CPU-time figure: long against the 10 ms clock tick.
+const CPU_RUN: Duration = Duration::from_secs(2);
+
+/// This thread's CPU nanoseconds per call of `update`, run for [`CPU_RUN`]; `None` where
+/// `/proc/thread-self/stat` cannot be read.
+fn cpu_per_update(states: &[Controls], mut update: impl FnMut(&Controls)) -> Option<f64> {
+    let started = (Instant::now(), cpu_ticks()?);
+    let mut calls = 0usize;
+    while started.0.elapsed() < CPU_RUN {
+        for controls in states {
+            update(controls);
+        }
+        calls += states.len();
+    }
+    let ticks = cpu_ticks()? - started.1;
+    Some(ticks as f64 * 1e9 / clock_ticks_per_second() / calls as f64)
+}
+
+/// User plus system time of this thread, in clock ticks (fields 14 and 15 of its stat line).
+fn cpu_ticks() -> Option<u64> {
+    let stat = std::fs::read_to_string("/proc/thread-self/stat").ok()?;
+    // The command name in parentheses may hold spaces; the fields after it do not.
+    let fields: Vec<&str> = stat.rsplit_once(')')?.1.split_whitespace().collect();
+    let user: u64 = fields.get(11)?.parse().ok()?;
+    let system: u64 = fields.get(12)?.parse().ok()?;
+    Some(user + system)
+}
+
+/// `getconf CLK_TCK`, which is 100 on every Linux this runs on.
+fn clock_ticks_per_second() -> f64 {
+    std::process::Command::new("getconf")
+        .arg("CLK_TCK")
+        .output()
+        .ok()
+        .and_then(|output| String::from_utf8(output.stdout).ok())
+        .and_then(|text| text.trim().parse().ok())
+        .unwrap_or(100.0)
 }
 
 /// Mean nanoseconds per call of `update` over one batch.

@@ -45,7 +45,7 @@ pub(crate) fn run(rounds: u32) -> Result<()> {
     println!("    wrote {}", site.display());
 
     header("native view-model bench (cargo bench -p experiment --bench update)");
-    let (view_ns, analyse_ns) = native_bench()?;
+    let native = native_bench()?;
 
     let listener = TcpListener::bind("127.0.0.1:0").or_fail(
         || "binding a loopback port for the bench server".into(),
@@ -73,7 +73,7 @@ pub(crate) fn run(rounds: u32) -> Result<()> {
             .arg("--rounds")
             .arg(rounds.to_string())
             .arg("--native")
-            .arg(format!("{view_ns},{analyse_ns}"))
+            .arg(native.argument())
             .arg("--out")
             .arg(results.join("latest.json"))
             .arg("--md")
@@ -109,8 +109,26 @@ fn assemble(dist: &Path, baseline: &Path, site: &Path) -> Result<()> {
     Ok(())
 }
 
-/// Runs the native bench, echoes its report and returns (view, analyse) in ns per update.
-fn native_bench() -> Result<(f64, f64)> {
+/// The native bench's figures, ns per update: wall-clock medians, and CPU time where known.
+#[derive(Debug, PartialEq)]
+struct Native {
+    view: f64,
+    analyse: f64,
+    cpu: Option<(f64, f64)>,
+}
+
+impl Native {
+    /// `view,analyse[,view_cpu,analyse_cpu]` for the driver's `--native`.
+    fn argument(&self) -> String {
+        match self.cpu {
+            Some((view, analyse)) => format!("{},{},{view},{analyse}", self.view, self.analyse),
+            None => format!("{},{}", self.view, self.analyse),
+        }
+    }
+}
+
+/// Runs the native bench, echoes its report and returns its figures.
+fn native_bench() -> Result<Native> {
     let fix = "run `cargo bench -p experiment --bench update` and fix what it reports";
     let mut command = util::cargo();
     command
@@ -138,21 +156,27 @@ fn native_bench() -> Result<(f64, f64)> {
     })
 }
 
-/// Reads `bench-native view_ns=5123.4 analyse_ns=98.1`.
-fn parse_native(line: &str) -> Option<(f64, f64)> {
+/// Reads `bench-native view_ns=5123.4 analyse_ns=98.1`, optionally followed by
+/// `view_cpu_ns=… analyse_cpu_ns=…`.
+fn parse_native(line: &str) -> Option<Native> {
     let rest = line.trim().strip_prefix("bench-native ")?;
-    let mut view = None;
-    let mut analyse = None;
+    let [mut view, mut analyse, mut view_cpu, mut analyse_cpu] = [None; 4];
     for field in rest.split_whitespace() {
         let (key, value) = field.split_once('=')?;
         let value: f64 = value.parse().ok().filter(|value: &f64| value.is_finite())?;
         match key {
             "view_ns" => view = Some(value),
             "analyse_ns" => analyse = Some(value),
+            "view_cpu_ns" => view_cpu = Some(value),
+            "analyse_cpu_ns" => analyse_cpu = Some(value),
             _ => {}
         }
     }
-    view.zip(analyse)
+    Some(Native {
+        view: view?,
+        analyse: analyse?,
+        cpu: view_cpu.zip(analyse_cpu),
+    })
 }
 
 #[cfg(test)]
@@ -161,13 +185,21 @@ mod tests {
 
     #[test]
     fn native_line_is_read() {
+        let native = |view, analyse, cpu| Some(Native { view, analyse, cpu });
         assert_eq!(
             parse_native("bench-native view_ns=5123.4 analyse_ns=98.1"),
-            Some((5123.4, 98.1))
+            native(5123.4, 98.1, None)
         );
         assert_eq!(
             parse_native("  bench-native analyse_ns=2 view_ns=30 extra=1\n"),
-            Some((30.0, 2.0))
+            native(30.0, 2.0, None)
+        );
+        let with_cpu =
+            parse_native("bench-native view_ns=9 analyse_ns=2 view_cpu_ns=8.5 analyse_cpu_ns=1.5");
+        assert_eq!(with_cpu, native(9.0, 2.0, Some((8.5, 1.5))));
+        assert_eq!(
+            with_cpu.map(|native| native.argument()),
+            Some("9,2,8.5,1.5".to_owned())
         );
         assert_eq!(parse_native("bench-native view_ns=5"), None);
         assert_eq!(parse_native("bench-native view_ns=NaN analyse_ns=1"), None);
