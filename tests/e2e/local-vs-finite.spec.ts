@@ -333,6 +333,9 @@ test.describe('motion over the step', () => {
     await page.waitForTimeout(400);
     await playButton(page).press('Space');
     await expect(playButton(page)).toHaveText('Play');
+    // A frame already requested when Pause was pressed may still land; read the
+    // position once the arm has settled.
+    await page.waitForTimeout(150);
     const paused = await centre(tip);
     expect(paused).not.toEqual(exact);
     await page.waitForTimeout(300);
