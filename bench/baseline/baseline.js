@@ -26,8 +26,8 @@ const CONTROLS = [
 const DEFAULTS = CONTROLS.map((c) => c.value);
 const PRESETS = [
   ['worked-example', 'Worked example', DEFAULTS],
-  ['straight', 'Straight arm', [0, 0, 0.5, -0.5, 0.2]],
-  ['folded', 'Folded arm', [0, 180, 0.5, -0.5, 0.2]],
+  ['straight-arm', 'Straight arm', [0, 0, 0.5, -0.5, 0.2]],
+  ['folded-arm', 'Folded arm', [0, 180, 0.5, -0.5, 0.2]],
   ['null-motion', 'Straight-arm null motion', [0, 0, 0.5, -1, 0.2]],
 ];
 const READOUTS = [

@@ -316,11 +316,11 @@ test.describe('keyboard', () => {
     await tabTo('button[straight]');
     await page.keyboard.press('Enter');
     await expect(readout(page, 'rank')).toHaveText('1 of 2');
-    await expect(presetButton(page, 'straight')).toHaveAttribute('aria-pressed', 'true');
+    await expect(presetButton(page, 'straight-arm')).toHaveAttribute('aria-pressed', 'true');
     await tabTo('button[folded]');
     await page.keyboard.press('Space');
     await expect(readout(page, 'tip')).toHaveText('(0.000, 0.000)');
-    await expect(presetButton(page, 'folded')).toHaveAttribute('aria-pressed', 'true');
+    await expect(presetButton(page, 'folded-arm')).toHaveAttribute('aria-pressed', 'true');
     await tabTo('button[reset]');
     await page.keyboard.press('Enter');
     await expect(readout(page, 'velocity')).toHaveText('(0.000, 0.500)');
@@ -486,7 +486,7 @@ test.describe('names, roles and descriptions', () => {
     await expect(page.getByRole('img', { name: 'Arm and step positions (m)' })).toHaveAccessibleDescription(
       /tip at \(1\.000, 1\.000\)/,
     );
-    await choosePreset(page, 'straight');
+    await choosePreset(page, 'straight-arm');
     await expect(page.getByRole('img', { name: 'Arm and step positions (m)' })).toHaveAccessibleDescription(
       /tip at \(2\.000, 0\.000\)/,
     );
@@ -523,7 +523,7 @@ test.describe('names, roles and descriptions', () => {
     await expect(live).toHaveText('');
     // …then one announcement of the settled state.
     await expect(live).toHaveText(/Tip velocity \(.+\) metres per second.*rank 2 of 2/, { timeout: 3000 });
-    await presetButton(page, 'straight').click();
+    await presetButton(page, 'straight-arm').click();
     await expect(live).toHaveText(/rank 1 of 2/, { timeout: 3000 });
   });
 
@@ -647,8 +647,8 @@ test.describe('reduced motion', () => {
     expect(await page.evaluate(() => matchMedia('(prefers-reduced-motion: reduce)').matches)).toBe(true);
     await slider(page, 'q1').focus();
     await page.keyboard.press('ArrowRight');
-    await presetButton(page, 'folded').click();
-    await presetButton(page, 'straight').hover();
+    await presetButton(page, 'folded-arm').click();
+    await presetButton(page, 'straight-arm').hover();
     await nextFrames(page);
     const running = await host(page).evaluate((element) => {
       const root = element.shadowRoot!;

@@ -254,7 +254,7 @@ test.describe('keyboard', () => {
     await expect(numberField(page, 'q2')).toHaveValue('180');
     expect(await sliderValue(page, 'q2')).toBe(180);
     await expectFigures(page, FOLDED_FIGURES);
-    await expectPressed(page, 'folded');
+    await expectPressed(page, 'folded-arm');
     await expect(host(page).locator('.status')).toContainText('Rank 1');
     await expect(host(page).locator('.status')).toContainText('folded');
     // Focus stayed on the slider throughout.
@@ -442,8 +442,8 @@ test.describe('typing', () => {
 
 test.describe('presets', () => {
   const cases: [PresetKey, Figures][] = [
-    ['straight', STRAIGHT_FIGURES],
-    ['folded', FOLDED_FIGURES],
+    ['straight-arm', STRAIGHT_FIGURES],
+    ['folded-arm', FOLDED_FIGURES],
     ['null-motion', NULL_MOTION_FIGURES],
     ['worked-example', DEFAULT_FIGURES],
   ];
@@ -489,7 +489,7 @@ test.describe('presets', () => {
 
   test('Reset returns to the initial state after changes', async ({ page }) => {
     await openWidget(page, '/embed.html');
-    await presetButton(page, 'folded').click();
+    await presetButton(page, 'folded-arm').click();
     await typeValue(page, 'rate1', '1.5');
     await typeValue(page, 'dt', 'oops');
     await expect(notice(page)).toBeVisible();
@@ -530,7 +530,7 @@ test.describe('state from the URL', () => {
     await openWidget(page, '/embed.html?preset=folded');
     await expectFigures(page, FOLDED_FIGURES);
     await expectControls(page, { q2: '180' });
-    await expectPressed(page, 'folded');
+    await expectPressed(page, 'folded-arm');
     await expect(notice(page)).toBeHidden();
   });
 
@@ -828,7 +828,7 @@ test.describe('live region', () => {
 
   test('a preset is announced once, with its rank', async ({ page }) => {
     await openWidget(page, '/embed.html');
-    await presetButton(page, 'straight').click();
+    await presetButton(page, 'straight-arm').click();
     await expect(announcement(page)).toHaveText(
       'Tip velocity (0.000, 0.500) metres per second, speed 0.500, rank 1 of 2.',
     );
@@ -871,8 +871,8 @@ test.describe('live region', () => {
 test.describe('screenshots', () => {
   const states: [string, string][] = [
     ['default', '/embed.html'],
-    ['straight', '/embed.html?preset=straight'],
-    ['folded', '/embed.html?preset=folded'],
+    ['straight-arm', '/embed.html?preset=straight'],
+    ['folded-arm', '/embed.html?preset=folded'],
     ['null-motion', '/embed.html?preset=null-motion'],
   ];
   for (const [name, url] of states) {

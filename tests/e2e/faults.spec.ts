@@ -267,7 +267,7 @@ test.describe('a panic in one widget', () => {
     await page.screenshot({ path: path.join(SCREENSHOTS, 'panic-first-of-two.png'), fullPage: true });
 
     // The other widget still responds to presets, sliders and its state property.
-    await second.locator('button[data-preset=folded]').click();
+    await second.locator('button[data-preset=folded-arm]').click();
     await expect(second.locator('span[data-readout=tip]')).toHaveText('(0.000, 0.000)');
     await expect(second.locator('span[data-readout=rank]')).toHaveText('1 of 2');
     await second.locator('button[data-preset=worked-example]').click();
@@ -287,7 +287,7 @@ test.describe('a panic in one widget', () => {
   }) => {
     const [first, second] = await openTwo(page);
     // Panic the second this time, after both have been used.
-    await first.locator('button[data-preset=straight]').click();
+    await first.locator('button[data-preset=straight-arm]').click();
     await expect(first.locator('span[data-readout=rank]')).toHaveText('1 of 2');
     await second.evaluate((element) => {
       try {

@@ -123,7 +123,7 @@ test.describe('convergence plot', () => {
   }) => {
     await openWidget(page, '/embed.html');
     await expect(value(page, 'slope')).toHaveText('2.00');
-    await expect(host(page).locator('figure[data-plot=convergence] figcaption')).toHaveText(
+    await expect(host(page).locator('figure[data-figure=convergence] figcaption')).toHaveText(
       'Step error against step duration (m)',
     );
     const curve = plotMark(page, 'convergence', 'curve');
@@ -211,7 +211,7 @@ test.describe('velocity ellipse and null space', () => {
     page,
   }) => {
     await openWidget(page, '/embed.html');
-    await presetButton(page, 'straight').click();
+    await presetButton(page, 'straight-arm').click();
     await expect(value(page, 'singular-values')).toHaveText('2.236, 0.000');
     const ellipse = plotMark(page, 'arm', 'ellipse');
     await expectDrawn(ellipse);
@@ -409,7 +409,7 @@ test.describe('the overlays attribute', () => {
     await expectDrawn(plotMark(page, 'arm', 'ellipse', some));
     await expectDrawn(plotMark(page, 'velocity', 'reachable-line', some), false);
     await expect(some.locator('.motion')).toHaveCount(0);
-    await expect(some.locator('figure[data-plot=convergence]')).toBeHidden();
+    await expect(some.locator('figure[data-figure=convergence]')).toBeHidden();
 
     // The embed page's own widget keeps every overlay.
     await expectDrawn(plotMark(page, 'velocity', 'reachable-line'));

@@ -414,7 +414,7 @@ test.describe('link lengths', () => {
     await setting(page, 'l2').fill('0.5');
     await setting(page, 'l2').press('Enter');
     await expect(extra(page, 'reach-range')).toHaveText('0.50 to 1.50');
-    await presetButton(page, 'folded').click();
+    await presetButton(page, 'folded-arm').click();
     await expect(readout(page, 'tip')).toHaveText('(0.500, 0.000)');
     await expect(readout(page, 'rank')).toHaveText('1 of 2');
     await expect(readout(page, 'determinant')).toHaveText('0.000');

@@ -28,8 +28,8 @@ impl Preset {
     pub fn key(self) -> &'static str {
         match self {
             Preset::WorkedExample => "worked-example",
-            Preset::Straight => "straight",
-            Preset::Folded => "folded",
+            Preset::Straight => "straight-arm",
+            Preset::Folded => "folded-arm",
             Preset::NullMotion => "null-motion",
         }
     }

@@ -961,7 +961,7 @@ fn preset_keys_round_trip() {
         "",
         "Straight",
         "STRAIGHT",
-        "straight-arm",
+        "straight-arms",
         "null motion",
         "nullmotion",
         "🦀",

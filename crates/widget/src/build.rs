@@ -135,7 +135,7 @@ fn markup(plots: &[PlotScene], readouts: &[Readout], parts: &Parts) -> String {
         out.push_str(&format!(
             "<div class=\"control\"><label for=\"slider-{key}\">{label} ({unit})</label>\
              <div class=\"control-inputs\"><input class=\"slider\" type=\"range\" \
-             id=\"slider-{key}\" min=\"{min}\" max=\"{max}\" step=\"{step}\" data-control=\"{key}\">\
+             id=\"slider-{key}\" name=\"{key}\" min=\"{min}\" max=\"{max}\" step=\"{step}\" data-control=\"{key}\">\
              <input class=\"number\" type=\"text\" inputmode=\"decimal\" autocomplete=\"off\" \
              spellcheck=\"false\" size=\"6\" data-control=\"{key}\" aria-label=\"{label}, exact \
              value in {spoken}\"><span class=\"unit\" aria-hidden=\"true\">{unit}</span></div></div>",
@@ -167,9 +167,9 @@ fn markup(plots: &[PlotScene], readouts: &[Readout], parts: &Parts) -> String {
     for (spec, plot) in PLOTS.iter().zip(plots) {
         let key = spec.key;
         out.push_str(&format!(
-            "<figure class=\"plot-figure\" data-plot=\"{key}\"{}>\
+            "<figure class=\"plot-figure\" data-figure=\"{key}\"{}>\
              <figcaption class=\"plot-title\" id=\"caption-{key}\">{}</figcaption>\
-             <svg class=\"plot plot-{key}\" viewBox=\"0 0 320 320\" role=\"img\" \
+             <svg class=\"plot plot-{key}\" data-plot=\"{key}\" viewBox=\"0 0 320 320\" role=\"img\" \
              aria-labelledby=\"caption-{key}\" aria-describedby=\"description-{key}\">",
             hidden(parts.plots.contains(&key)),
             escape(spec.title)
@@ -225,8 +225,9 @@ fn markup(plots: &[PlotScene], readouts: &[Readout], parts: &Parts) -> String {
         hidden(parts.readouts)
     ));
     for (row, label) in ["x", "y"].iter().enumerate() {
+        let r = row + 1;
         out.push_str(&format!(
-            "<tr><th scope=\"row\">{label}</th><td data-cell=\"{row}0\"></td><td data-cell=\"{row}1\"></td></tr>"
+            "<tr><th scope=\"row\">{label}</th><td data-cell=\"{row}0\" data-readout=\"j{r}1\"></td><td data-cell=\"{row}1\" data-readout=\"j{r}2\"></td></tr>"
         ));
     }
     out.push_str("</tbody></table><dl class=\"values\">");
@@ -244,7 +245,7 @@ fn markup(plots: &[PlotScene], readouts: &[Readout], parts: &Parts) -> String {
         out.push_str("</dd></div>");
     }
     out.push_str(&format!(
-        "</dl></div><p class=\"status\"{}></p>\
+        "</dl></div><p class=\"status\" data-readout=\"status\"{}></p>\
          <div class=\"visually-hidden\" aria-live=\"polite\" data-role=\"announcement\"></div>",
         hidden(parts.readouts)
     ));

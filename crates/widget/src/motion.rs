@@ -61,7 +61,7 @@ impl Drop for MotionControl {
 
 /// Adds the control under the arm plot in `container` and wires it to `inner`.
 pub(crate) fn attach(inner: &Rc<RefCell<Inner>>, container: &Element) -> Result<(), JsValue> {
-    let Some(plot) = container.query_selector("figure[data-plot=\"arm\"] svg.plot")? else {
+    let Some(plot) = container.query_selector("svg.plot[data-plot=\"arm\"]")? else {
         return Ok(());
     };
     plot.insert_adjacent_html("afterend", MARKUP)?;

@@ -8,7 +8,7 @@ export const CONTROL_KEYS = ['q1', 'q2', 'rate1', 'rate2', 'dt'] as const;
 export type ControlKey = (typeof CONTROL_KEYS)[number];
 
 /** The preset buttons, in display order, Reset last. */
-export const PRESET_KEYS = ['worked-example', 'straight', 'folded', 'null-motion'] as const;
+export const PRESET_KEYS = ['worked-example', 'straight-arm', 'folded-arm', 'null-motion'] as const;
 export type PresetKey = (typeof PRESET_KEYS)[number];
 
 export type ReadoutKey =
