@@ -561,7 +561,7 @@ test.describe('state from the URL', () => {
   test('an unknown preset is named and the defaults stay', async ({ page }) => {
     await openWidget(page, '/embed.html?preset=upside-down');
     await expect(notice(page)).toContainText('Unknown preset “upside-down”');
-    await expect(notice(page)).toContainText('worked-example, straight, folded, null-motion');
+    await expect(notice(page)).toContainText('worked-example, straight-arm, folded-arm, null-motion');
     await expectFigures(page, DEFAULT_FIGURES);
   });
 

@@ -44,14 +44,18 @@ impl Preset {
         }
     }
 
-    /// The preset with this key.
+    /// The preset with this key; `straight` and `folded` are accepted too, as
+    /// shorter spellings.
     pub fn from_key(key: &str) -> Option<Preset> {
-        Preset::ALL
-            .into_iter()
-            .find(|preset| preset.key() == key.trim())
+        let key = match key.trim() {
+            "straight" => "straight-arm",
+            "folded" => "folded-arm",
+            other => other,
+        };
+        Preset::ALL.into_iter().find(|preset| preset.key() == key)
     }
 
-    /// Every key, for messages: "worked-example, straight, folded, null-motion".
+    /// Every key, for messages: "worked-example, straight-arm, folded-arm, null-motion".
     pub fn key_list() -> String {
         Preset::ALL.map(Preset::key).join(", ")
     }
