@@ -313,11 +313,11 @@ test.describe('keyboard', () => {
     await tabTo('#slider-q2');
     await page.keyboard.press('Home');
     await expect(host(page).locator('input.number[data-control=q2]')).toHaveValue('-180');
-    await tabTo('button[straight]');
+    await tabTo('button[straight-arm]');
     await page.keyboard.press('Enter');
     await expect(readout(page, 'rank')).toHaveText('1 of 2');
     await expect(presetButton(page, 'straight-arm')).toHaveAttribute('aria-pressed', 'true');
-    await tabTo('button[folded]');
+    await tabTo('button[folded-arm]');
     await page.keyboard.press('Space');
     await expect(readout(page, 'tip')).toHaveText('(0.000, 0.000)');
     await expect(presetButton(page, 'folded-arm')).toHaveAttribute('aria-pressed', 'true');
