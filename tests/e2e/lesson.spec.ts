@@ -1,0 +1,73 @@
+// The lesson page read the way a learner reads it: contents, figures, maths,
+// hidden solutions and answer boxes.
+import { expect, test } from '@playwright/test';
+
+test('every section in the contents exists and has a link to itself', async ({ page }) => {
+  await page.goto('/index.html');
+  const links = page.locator('nav.toc a[href^="#"]');
+  expect(await links.count()).toBeGreaterThanOrEqual(11);
+  for (const link of await links.all()) {
+    const id = (await link.getAttribute('href'))!.slice(1);
+    const heading = page.locator(`[id="${id}"]`);
+    await expect(heading, `section #${id}`).toHaveCount(1);
+    await expect(page.locator(`main a.anchor[href="#${id}"]`), `a link to #${id}`).toHaveCount(1);
+  }
+});
+
+test('the lesson shows the figures of the worked example, the finite step and the null motion', async ({
+  page,
+}) => {
+  await page.goto('/index.html');
+  const text = (await page.locator('main').textContent()) ?? '';
+  for (const figure of ['0.995004', '1.099833', '0.004999', '0.998750', '1.049979', '0.001250', '1.990008', '0.924758', '1.022186']) {
+    expect(text, `the lesson mentions ${figure}`).toContain(figure);
+  }
+});
+
+test('formulas are MathML with a real size', async ({ page }) => {
+  await page.goto('/index.html');
+  const sizes = await page.locator('math').evaluateAll((formulas) =>
+    formulas.slice(0, 40).map((formula) => formula.getBoundingClientRect().width),
+  );
+  expect(sizes.length).toBeGreaterThan(10);
+  expect(sizes.filter((width) => width <= 0)).toEqual([]);
+  expect(await page.locator('math mtable').count(), 'matrices').toBeGreaterThan(0);
+});
+
+test('solutions stay hidden until opened', async ({ page }) => {
+  await page.goto('/index.html');
+  const solutions = page.locator('main details:has(form.answer-check) , form.answer-check + details, form.answer-check ~ details');
+  expect(await solutions.count()).toBeGreaterThanOrEqual(2);
+  const first = solutions.first();
+  await expect(first).not.toHaveAttribute('open', '');
+  await first.locator('summary').click();
+  await expect(first).toHaveAttribute('open', '');
+});
+
+test('the answer boxes tell right answers from wrong ones', async ({ page }) => {
+  await page.goto('/index.html');
+  await expect(page.locator('jacobian-arm#experiment-widget span[data-readout=tip]')).toHaveText('(1.000, 1.000)');
+  const one = page.locator('form.answer-check[data-exercise="1"]');
+  for (const [name, value] of [['vx', '-0.75'], ['vy', '0.25'], ['px', '0.925'], ['py', '1.025']]) {
+    await one.locator(`input[name=${name}]`).fill(value);
+  }
+  await one.locator('button[type=submit], button:not([type])').first().click();
+  await expect(one.locator('.answer-feedback')).toHaveAttribute('data-verdict', 'right');
+  await one.locator('input[name=vx]').fill('0.75');
+  await one.locator('button[type=submit], button:not([type])').first().click();
+  await expect(one.locator('.answer-feedback')).toHaveAttribute('data-verdict', 'close');
+
+  const two = page.locator('form.answer-check[data-exercise="2"]');
+  await two.locator('input[name=j1]').fill('3');
+  await two.locator('input[name=j2]').fill('6');
+  await two.locator('button[type=submit], button:not([type])').first().click();
+  await expect(two.locator('.answer-feedback')).toHaveAttribute('data-verdict', 'close');
+  await two.locator('input[name=j1]').fill('1');
+  await two.locator('input[name=j2]').fill('2');
+  await two.locator('button[type=submit], button:not([type])').first().click();
+  await expect(two.locator('.answer-feedback')).toHaveAttribute('data-verdict', 'wrong');
+  await two.locator('input[name=j1]').fill('6');
+  await two.locator('input[name=j2]').fill('3');
+  await two.locator('button[type=submit], button:not([type])').first().click();
+  await expect(two.locator('.answer-feedback')).toHaveAttribute('data-verdict', 'right');
+});
