@@ -291,6 +291,13 @@ impl Widget {
         f64::from(buffer.byte_length())
     }
 
+    /// Renders pending input now instead of on the next animation frame, for
+    /// tests and for hosts that must read the result at once.
+    #[wasm_bindgen(js_name = renderNow)]
+    pub fn render_now(&self) {
+        render(&self.inner);
+    }
+
     /// Panics on purpose, so tests can check that a fault is shown, not hidden.
     #[wasm_bindgen(js_name = simulatePanic)]
     pub fn simulate_panic(&self) {
