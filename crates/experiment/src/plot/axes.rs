@@ -173,20 +173,34 @@ impl Frame {
                     .shown(tick.is_some()),
             );
         }
-        marks.push(
-            Mark::new("x-label", Tag::Text, "axis-label axis-label-x")
-                .attr("x", px(high.x))
-                .attr("y", px(low.y + 34.0))
-                .with_text(x_label.to_owned()),
-        );
-        marks.push(
-            Mark::new("y-label", Tag::Text, "axis-label axis-label-y")
-                .attr("x", px(low.x + 4.0))
-                .attr("y", px(high.y + 14.0))
-                .with_text(y_label.to_owned()),
-        );
+        marks.extend(axis_labels(
+            DVec2::new(low.x, high.y),
+            DVec2::new(high.x, low.y),
+            x_label,
+            y_label,
+        ));
         marks
     }
+}
+
+/// The x label under the plot area's bottom-right corner and the y label inside
+/// its top-left corner, shared by every plot's axes.
+pub(crate) fn axis_labels(
+    top_left: DVec2,
+    bottom_right: DVec2,
+    x_label: &'static str,
+    y_label: &'static str,
+) -> [Mark; 2] {
+    [
+        Mark::new("x-label", Tag::Text, "axis-label axis-label-x")
+            .attr("x", px(bottom_right.x))
+            .attr("y", px(bottom_right.y + 34.0))
+            .with_text(x_label.to_owned()),
+        Mark::new("y-label", Tag::Text, "axis-label axis-label-y")
+            .attr("x", px(top_left.x + 4.0))
+            .attr("y", px(top_left.y + 14.0))
+            .with_text(y_label.to_owned()),
+    ]
 }
 
 /// The smallest `mantissa × 10ᵏ` not below `value`.

@@ -162,18 +162,12 @@ impl LogFrame {
                     .shown(shown),
             );
         }
-        marks.push(
-            Mark::new("x-label", Tag::Text, "axis-label axis-label-x")
-                .attr("x", px(bottom_right.x))
-                .attr("y", px(bottom_right.y + 34.0))
-                .with_text(x_label.to_owned()),
-        );
-        marks.push(
-            Mark::new("y-label", Tag::Text, "axis-label axis-label-y")
-                .attr("x", px(top_left.x + 4.0))
-                .attr("y", px(top_left.y + 14.0))
-                .with_text(y_label.to_owned()),
-        );
+        marks.extend(super::axes::axis_labels(
+            top_left,
+            bottom_right,
+            x_label,
+            y_label,
+        ));
         marks
     }
 }
