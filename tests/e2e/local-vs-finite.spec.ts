@@ -327,10 +327,12 @@ test.describe('motion over the step', () => {
     await page.waitForTimeout(300);
     expect(await centre(tip)).toEqual(exact);
 
-    // Play again from the end starts over; Pause stops where it is.
+    // Play again from the end starts over; Pause stops where it is. Pause as
+    // soon as the arm is seen moving again, not after a fixed wait, so a slow
+    // machine cannot let the two-second sweep finish first.
     await playButton(page).click();
     await expect(playButton(page)).toHaveText('Pause');
-    await page.waitForTimeout(400);
+    await expect.poll(async () => (await centre(tip))[1]).toBeGreaterThan(exact[1] + 1);
     await playButton(page).press('Space');
     await expect(playButton(page)).toHaveText('Play');
     // A frame already requested when Pause was pressed may still land; read the
