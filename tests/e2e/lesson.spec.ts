@@ -71,3 +71,54 @@ test('the answer boxes tell right answers from wrong ones', async ({ page }) => 
   await two.locator('button[type=submit], button:not([type])').first().click();
   await expect(two.locator('.answer-feedback')).toHaveAttribute('data-verdict', 'right');
 });
+
+test('at 360 px the lesson and the embed page fit without scrolling sideways; screenshots are saved', async ({
+  page,
+}, testInfo) => {
+  await page.setViewportSize({ width: 360, height: 780 });
+  for (const [path, name] of [['/index.html', 'lesson-360.png'], ['/embed.html', 'embed-360.png']]) {
+    await page.goto(path);
+    await expect(page.locator('jacobian-arm').first().locator('span[data-readout=tip]')).toHaveText('(1.000, 1.000)');
+    const widths = await page.evaluate(() => ({
+      scroll: document.documentElement.scrollWidth,
+      client: document.documentElement.clientWidth,
+    }));
+    expect(widths.scroll, `${path} scrolls sideways`).toBeLessThanOrEqual(widths.client);
+    // The two plots stack: the velocity plot starts below the arm plot, not beside it.
+    const [arm, velocity] = await Promise.all(
+      ['arm', 'velocity'].map((plot) => page.locator(`jacobian-arm svg[data-plot=${plot}]`).first().boundingBox()),
+    );
+    expect(velocity!.y, `${path}: plots stacked`).toBeGreaterThanOrEqual(arm!.y + arm!.height - 1);
+    await page.screenshot({ path: testInfo.outputPath(name), fullPage: path === '/embed.html' });
+  }
+  await page.setViewportSize({ width: 1280, height: 900 });
+  await page.goto('/index.html');
+  await expect(page.locator('jacobian-arm#experiment-widget span[data-readout=tip]')).toHaveText('(1.000, 1.000)');
+  await page.screenshot({ path: testInfo.outputPath('lesson-desktop.png') });
+  await page.locator('#experiment').scrollIntoViewIfNeeded();
+  await page.screenshot({ path: testInfo.outputPath('lesson-desktop-experiment.png') });
+});
+
+test('printed, the lesson keeps its text and shows the experiment as a picture of its current state', async ({
+  page,
+}) => {
+  await page.emulateMedia({ colorScheme: 'dark' });
+  await page.goto('/?q1=30&q2=60&rate1=0.5&rate2=1&dt=0.3');
+  const widget = page.locator('jacobian-arm#experiment-widget');
+  await expect(widget.locator('span[data-readout=tip]')).toHaveText('(0.866, 1.500)');
+  await page.emulateMedia({ media: 'print', colorScheme: 'dark' });
+
+  // Paper is light whatever the screen scheme, and buttons that need a pointer are gone.
+  expect(await page.evaluate(() => getComputedStyle(document.body).backgroundColor)).toBe('rgb(255, 255, 255)');
+  await expect(page.locator('.try-row').first()).toBeHidden();
+  await expect(page.locator('form.answer-check').first()).toBeHidden();
+  await expect(widget.locator('input[type=range]').first()).toBeHidden();
+  await expect(widget.locator('.presets')).toBeHidden();
+
+  // The picture is the state the reader left it in.
+  await expect(widget.locator('svg[data-plot=arm]')).toBeVisible();
+  await expect(widget.locator('svg[data-plot=velocity]')).toBeVisible();
+  await expect(widget.locator('input.number[data-control=q1]')).toHaveValue('30');
+  await expect(widget.locator('[data-readout=status]')).toBeVisible();
+  await expect(page.locator('h2#singular')).toBeVisible();
+});

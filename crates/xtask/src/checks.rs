@@ -189,6 +189,11 @@ fn test_wasm_in_browser() -> Result<()> {
 
 /// Builds the site, serves it on an ephemeral loopback port and runs Playwright against it.
 fn e2e() -> Result<()> {
+    e2e_with(&[])
+}
+
+/// [`e2e`] with extra arguments for `playwright test`, for `cargo xtask e2e`.
+pub(crate) fn e2e_with(playwright_args: &[String]) -> Result<()> {
     let root = repo_root();
     setup::ensure_chromium()?;
     setup::ensure_node_modules()?;
@@ -217,6 +222,7 @@ fn e2e() -> Result<()> {
     util::run(
         Command::new(&playwright)
             .arg("test")
+            .args(playwright_args)
             .current_dir(&root)
             .env("BASE_URL", &base_url),
         "fix the failing browser tests above (tests/e2e/*.spec.ts); screenshots and traces of \

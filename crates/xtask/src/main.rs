@@ -29,6 +29,8 @@ commands:
                        build, then serve dist/ on http://127.0.0.1:N (default 8000)
   test                 run every check: rustfmt, clippy, native tests, wasm32 build,
                        widget tests in headless Chromium, Playwright end-to-end tests
+  e2e [ARGS...]        only the Playwright tests, against a fresh release build; ARGS go to
+                       `playwright test` (a spec file, --grep TEXT, --repeat-each N)
   bench [--rounds N]   measure sizes, first render and per-input cost in headless Chromium
                        against a hand-written JS baseline, and the native view model;
                        prints the figures and budgets, writes bench-results/ (BENCHMARKS.md)
@@ -40,6 +42,7 @@ enum Task {
     Build { release: bool },
     Serve { port: u16, release: bool },
     Test,
+    E2e { playwright_args: Vec<String> },
     Bench { rounds: u32 },
     Help,
 }
@@ -61,6 +64,7 @@ fn main() -> ExitCode {
         Task::Build { release } => dist::build(BuildOptions { release }).map(|_| ()),
         Task::Serve { port, release } => serve(port, release),
         Task::Bench { rounds } => bench::run(rounds),
+        Task::E2e { playwright_args } => checks::e2e_with(&playwright_args),
         Task::Test => {
             return if checks::run_all() {
                 ExitCode::SUCCESS
@@ -82,6 +86,11 @@ fn parse(args: &[String]) -> Result<Task, String> {
     let Some((command, options)) = args.split_first() else {
         return Ok(Task::Help);
     };
+    if command == "e2e" {
+        return Ok(Task::E2e {
+            playwright_args: options.to_vec(),
+        });
+    }
     let mut release = true;
     let mut port = 8000;
     let mut rounds = bench::DEFAULT_ROUNDS;
@@ -165,6 +174,12 @@ mod tests {
             })
         );
         assert_eq!(parse_words("test"), Ok(Task::Test));
+        assert_eq!(
+            parse_words("e2e lesson.spec.ts --grep 360"),
+            Ok(Task::E2e {
+                playwright_args: vec!["lesson.spec.ts".into(), "--grep".into(), "360".into()]
+            })
+        );
         assert_eq!(parse_words("bench"), Ok(Task::Bench { rounds: 5 }));
         assert_eq!(
             parse_words("bench --rounds 3"),
