@@ -676,7 +676,7 @@ test.describe('reduced motion', () => {
     await page.emulateMedia({ reducedMotion: 'reduce' });
     await openWidget(page, '/embed.html');
     const play = host(page).locator('button.motion-play');
-    test.skip((await play.count()) === 0, 'this build has no Play button');
+    await expect(play, 'the Play button').toHaveCount(1);
     await expect(play).toBeDisabled();
     await expect(host(page).locator('.motion-note')).toBeVisible();
     // The time slider still moves the arm, in one jump per input.

@@ -917,7 +917,7 @@ test.describe('lesson page', () => {
     test.setTimeout(240_000);
     await page.goto('/');
     const buttons = page.locator('button.try[data-target][data-state]');
-    test.skip((await buttons.count()) === 0, 'the lesson page has no try buttons yet');
+    expect(await buttons.count(), 'try buttons in the lesson').toBeGreaterThanOrEqual(10);
     await expect(readout(page, 'tip')).toHaveText(/^\(.+\)$/);
     for (const button of await buttons.all()) {
       const target = (await button.getAttribute('data-target'))!;
@@ -943,7 +943,7 @@ test.describe('lesson page', () => {
     const button = page.locator(
       'button.try[data-target=experiment-widget][data-state*="rate1=0.25"]',
     );
-    test.skip((await button.count()) === 0, 'the lesson page has no exercise 1 button yet');
+    await expect(button, 'the exercise 1 button').toHaveCount(1);
     await expect(readout(page, 'tip')).toHaveText(/^\(.+\)$/);
     await button.first().click();
     await expectFigures(page, EXERCISE_1_FIGURES);
