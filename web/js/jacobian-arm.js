@@ -10,6 +10,8 @@
  * inlined module bytes and styles in jacobian-arm-standalone.html.
  */
 // standalone: begin
+// The site this script belongs to, where the share controls' links point.
+const siteUrl = new URL('../', import.meta.url).href;
 const glueUrl = new URL('../pkg/jacobian_arm.js', import.meta.url).href;
 const wasmUrl = new URL('../pkg/jacobian_arm_bg.wasm', import.meta.url);
 
@@ -86,7 +88,7 @@ class JacobianArm extends HTMLElement {
         this.starting = false;
         if (!this.isConnected || this.widget) return;
         root.querySelector('slot')?.remove();
-        this.widget = new glue.Widget(this, root);
+        this.widget = new glue.Widget(this, root, siteUrl);
         if (this.pendingState) this.widget.setState(this.pendingState);
         this.pendingState = undefined;
         lessonPageReady ??= glue.wireLessonPage();

@@ -21,6 +21,7 @@ mod options;
 pub mod plot;
 mod preset;
 mod readouts;
+pub mod share;
 mod static_page;
 
 pub use analysis::{
@@ -41,6 +42,7 @@ pub use preset::Preset;
 pub use readouts::{
     READOUT_KEYS, Readout, announcement, jacobian_cells, rank_text, readouts, status_sentence,
 };
+pub use share::Share;
 pub use static_page::render_static;
 
 /// Everything the experiment shows for one state.

@@ -43,6 +43,8 @@ pub(crate) struct Parts {
     pub(crate) controls: bool,
     pub(crate) presets: bool,
     pub(crate) readouts: bool,
+    /// The share and embed controls (built by `share.rs`, not here).
+    pub(crate) share: bool,
     pub(crate) plots: Vec<&'static str>,
     pub(crate) overlays: Overlays,
 }
@@ -53,6 +55,7 @@ impl Default for Parts {
             controls: true,
             presets: true,
             readouts: true,
+            share: true,
             plots: PLOTS.map(|spec| spec.key).to_vec(),
             overlays: Overlays::ALL,
         }

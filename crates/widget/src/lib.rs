@@ -12,6 +12,7 @@ mod embed;
 mod lesson;
 mod manipulate;
 mod motion;
+mod share;
 
 use std::cell::RefCell;
 use std::rc::Rc;
@@ -85,6 +86,8 @@ struct Inner {
     motion: Option<motion::MotionControl>,
     /// The interactions' panels and handles, when an embedder turned any on.
     hands: Option<manipulate::Hands>,
+    /// The share and embed controls, unless the embedder hid them or there is no site to link to.
+    share: Option<share::ShareControls>,
     frame_callback: Option<Closure<dyn FnMut()>>,
     announce_callback: Option<Closure<dyn FnMut()>>,
 }
@@ -151,9 +154,15 @@ impl Widget {
     /// Builds the experiment inside `root` (the host's shadow root), taking its
     /// initial state from the host's `preset`, `q1`, `q2`, `rate1`, `rate2` and
     /// `dt` attributes and what to show from `controls`, `presets`, `readouts`,
-    /// `plots` and `overlays`.
+    /// `plots` and `overlays`. `site` is the address of the site the script came from, where
+    /// the share controls' links point (the host's `share-site` attribute overrides it); without
+    /// either, as in the standalone file, there are no share controls.
     #[wasm_bindgen(constructor)]
-    pub fn new(host: HtmlElement, root: ShadowRoot) -> Result<Widget, JsValue> {
+    pub fn new(
+        host: HtmlElement,
+        root: ShadowRoot,
+        site: Option<String>,
+    ) -> Result<Widget, JsValue> {
         install_panic_hook();
         let document = document()?;
         let mut query = attribute_query(&host);
@@ -193,6 +202,7 @@ impl Widget {
             view_options,
             motion: None,
             hands: None,
+            share: None,
             frame_callback: None,
             announce_callback: None,
         }));
@@ -201,6 +211,10 @@ impl Widget {
             motion::attach(&inner, &container)?;
         }
         manipulate::attach(&inner, &container)?;
+        let site = host.get_attribute("share-site").or(site);
+        if let Some(site) = site.filter(|site| !site.trim().is_empty() && parts.share) {
+            share::attach(&inner, &container, site)?;
+        }
         {
             let mut state = inner.borrow_mut();
             state.sync_inputs();
@@ -343,7 +357,7 @@ fn attribute_query(host: &HtmlElement) -> String {
     query
 }
 
-/// `controls="false"`, `presets="false"`, `readouts="false"` hide those parts;
+/// `controls="false"`, `presets="false"`, `readouts="false"`, `share="false"` hide those parts;
 /// `plots="arm"` lists the plots to show (all by default, `none` for none);
 /// `overlays="ellipse motion"` lists the overlays (all by default, `none`).
 fn parts_from_attributes(host: &HtmlElement) -> Parts {
@@ -355,6 +369,7 @@ fn parts_from_attributes(host: &HtmlElement) -> Parts {
         controls: shown("controls"),
         presets: shown("presets"),
         readouts: shown("readouts"),
+        share: shown("share"),
         ..Parts::default()
     };
     if let Some(list) = host.get_attribute("plots") {
@@ -628,6 +643,9 @@ impl Inner {
         let fraction = self.view_options.motion_fraction();
         if let Some(motion) = self.motion.as_mut() {
             motion.show_time(&self.controls, fraction);
+        }
+        if let Some(share) = self.share.as_mut() {
+            share.follow(&self.controls);
         }
     }
 

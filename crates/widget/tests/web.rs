@@ -45,7 +45,7 @@ fn text(root: &ShadowRoot, selector: &str) -> String {
 #[wasm_bindgen_test]
 fn mounts_with_the_worked_example() {
     let (host, root) = host_with_shadow_root();
-    let _widget = widget::Widget::new(host, root.clone()).expect("the widget mounts");
+    let _widget = widget::Widget::new(host, root.clone(), None).expect("the widget mounts");
     assert_eq!(text(&root, "span[data-readout=tip]"), "(1.000, 1.000)");
     assert_eq!(text(&root, "span[data-readout=velocity]"), "(0.000, 0.500)");
     assert_eq!(text(&root, "td[data-readout=j11]"), "-1.000");
@@ -55,7 +55,7 @@ fn mounts_with_the_worked_example() {
 #[wasm_bindgen_test]
 fn an_input_event_on_a_slider_updates_the_readouts() {
     let (host, root) = host_with_shadow_root();
-    let widget = widget::Widget::new(host, root.clone()).expect("the widget mounts");
+    let widget = widget::Widget::new(host, root.clone(), None).expect("the widget mounts");
     let slider: HtmlInputElement = root
         .query_selector("input[name=q2]")
         .expect("a selector")

@@ -109,9 +109,11 @@ fn swap_loader(element: &str, wasm_base64: &str, css: &str) -> Result<String> {
     };
     let css_literal = js_string(css);
     // One shared instance here: the glue is inlined once, so it cannot be
-    // loaded again for a second instance.
+    // loaded again for a second instance. A lone file has no lesson or embed page
+    // beside it to link to, so it has no share controls unless `share-site` says where.
     let inlined = format!(
-        "const standaloneGlue = {{ default: init, Widget, wireLessonPage }};\n\
+        "const siteUrl = undefined;\n\
+         const standaloneGlue = {{ default: init, Widget, wireLessonPage }};\n\
          const compileModule = () =>\n  \
          WebAssembly.compile(Uint8Array.from(atob('{wasm_base64}'), (c) => c.charCodeAt(0)));\n\
          const loadGlue = async () => standaloneGlue;\n\
