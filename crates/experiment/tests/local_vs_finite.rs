@@ -148,16 +148,36 @@ fn the_ellipse_is_a_closed_curve_at_full_rank_with_the_golden_axes() {
     assert!((major - 1.618).abs() < 0.002, "{major}");
     assert!((minor - 0.618).abs() < 0.002, "{minor}");
     assert!(mark(&default, "arm", "ellipse-minor").visible);
-    // Every outline point is within the major semi-axis of the tip, and some reach it.
+    // The outline is two half arcs between the ends of the major axis, with the semi-axes as
+    // radii, turned to lie along the drawn major axis.
     let tip = centre(mark(&default, "arm", "tip"));
-    let distances: Vec<f64> = path_points(d)
-        .iter()
-        .map(|(x, y)| (x - tip.0).hypot(y - tip.1) / scale / ELLIPSE_SECONDS)
-        .collect();
-    let longest = distances.iter().copied().fold(0.0, f64::max);
-    let shortest = distances.iter().copied().fold(f64::INFINITY, f64::min);
-    assert!((longest - 1.618).abs() < 0.01, "{longest}");
-    assert!((shortest - 0.618).abs() < 0.01, "{shortest}");
+    let parts: Vec<&str> = d.split(['M', 'A', 'Z']).map(str::trim).collect();
+    let numbers = |part: &str| -> Vec<f64> {
+        part.split(' ').map(|number| number.parse().unwrap()).collect()
+    };
+    assert_eq!(parts.len(), 5, "M, two arcs and Z: {d}");
+    let start = numbers(parts[1]);
+    let arcs = [numbers(parts[2]), numbers(parts[3])];
+    let major_line = mark(&default, "arm", "ellipse-major");
+    let direction = (number(major_line, "y2") - number(major_line, "y1"))
+        .atan2(number(major_line, "x2") - number(major_line, "x1"))
+        .to_degrees();
+    for arc in &arcs {
+        let [rx, ry, rotation, large, sweep, ..] = arc[..] else {
+            panic!("{d}")
+        };
+        assert!((rx / scale / ELLIPSE_SECONDS - 1.618).abs() < 0.002, "{d}");
+        assert!((ry / scale / ELLIPSE_SECONDS - 0.618).abs() < 0.002, "{d}");
+        assert!((rotation - direction).abs() < 0.05, "{rotation} vs {direction}");
+        assert_eq!((large, sweep), (0.0, 1.0));
+    }
+    let ends = [(start[0], start[1]), (arcs[0][5], arcs[0][6]), (arcs[1][5], arcs[1][6])];
+    for (x, y) in ends {
+        let distance = (x - tip.0).hypot(y - tip.1) / scale / ELLIPSE_SECONDS;
+        assert!((distance - 1.618).abs() < 0.002, "{distance}");
+    }
+    assert_eq!(ends[0], ends[2], "the outline closes where it started");
+    assert!((ends[0].0 + ends[1].0 - 2.0 * tip.0).abs() < 0.02, "ends opposite across the tip");
     assert!(description(&default, "arm").contains("σ₁ = 1.618 and σ₂ = 0.618 m/rad"));
 }
 

@@ -56,14 +56,49 @@ pub fn write_fixed(out: &mut String, value: f64, decimals: u8) {
         whole += 1;
         fraction -= scale;
     }
-    if (whole != 0 || fraction != 0) && value < 0.0 {
-        out.push('-');
+    let negative = (whole != 0 || fraction != 0) && value < 0.0;
+    // Written right to left into a buffer and appended once: the readouts and
+    // plot paths format thousands of numbers per update, and one `push_str`
+    // costs far less than a `push` per character.
+    let mut buffer = [0u8; 32];
+    let mut start = buffer.len();
+    for _ in 0..decimals {
+        let (rest, digit) = split_last_digit(fraction);
+        start -= 1;
+        buffer[start] = b'0' + digit;
+        fraction = rest;
     }
-    push_digits(out, whole, 1);
     if decimals > 0 {
-        out.push('.');
-        push_digits(out, fraction, usize::from(decimals));
+        start -= 1;
+        buffer[start] = b'.';
     }
+    loop {
+        let (rest, digit) = split_last_digit(whole);
+        start -= 1;
+        buffer[start] = b'0' + digit;
+        whole = rest;
+        if whole == 0 {
+            break;
+        }
+    }
+    if negative {
+        start -= 1;
+        buffer[start] = b'-';
+    }
+    // Only ASCII digits, '.' and '-' were written, so this never falls back.
+    out.push_str(std::str::from_utf8(&buffer[start..]).unwrap_or_default());
+}
+
+/// `number / 10` and its last decimal digit. Below 2³² by a multiply and a shift, which is exact
+/// there (0xCCCC_CCCD / 2³⁵ is 1/10 to within 2⁻³⁵): the module is built for size, and at that
+/// setting the compiler keeps a 64-bit division instruction per digit, tens of cycles each.
+fn split_last_digit(number: u64) -> (u64, u8) {
+    let rest = if number <= u64::from(u32::MAX) {
+        (number * 0xCCCC_CCCD) >> 35
+    } else {
+        number / 10
+    };
+    (rest, (number - rest * 10) as u8)
 }
 
 /// Formats a 2-vector as "(x, y)" with `decimals` digits each.
@@ -114,20 +149,6 @@ pub fn describe_value(value: f64) -> String {
     text
 }
 
-/// Appends `number` in decimal, left-padded with zeros to `min_width` digits.
-fn push_digits(out: &mut String, mut number: u64, min_width: usize) {
-    let mut digits = [b'0'; 20];
-    let mut len = 0;
-    while number > 0 || len < min_width {
-        digits[len] = b'0' + (number % 10) as u8;
-        number /= 10;
-        len += 1;
-    }
-    for &digit in digits[..len].iter().rev() {
-        out.push(char::from(digit));
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -167,6 +188,20 @@ mod tests {
         assert_eq!(fixed(-1e300, 3), "≤-1e15");
         assert_eq!(fixed(1e14, 9).len(), "100000000000000.000000000".len());
         assert_eq!(fixed(1.0, 200), "1.000000000");
+    }
+
+    #[test]
+    fn last_digit_split_is_exact_across_the_u32_boundary() {
+        for number in (0..100_000u64)
+            .chain((u64::from(u32::MAX) - 100_000)..=(u64::from(u32::MAX) + 100_000))
+            .chain([999_999_999_999_999, u64::MAX])
+        {
+            assert_eq!(
+                split_last_digit(number),
+                (number / 10, (number % 10) as u8),
+                "{number}"
+            );
+        }
     }
 
     #[test]

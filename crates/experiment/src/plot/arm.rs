@@ -75,8 +75,6 @@ const EXACT_HALF: f64 = 3.5;
 /// displacement over this many seconds it shares the plot's metres and stays
 /// about the size of a link.
 pub const ELLIPSE_SECONDS: f64 = 0.5;
-/// Points on the ellipse outline, enough to look smooth at this size.
-const ELLIPSE_POINTS: usize = 72;
 
 /// The plot's data range for a state: the reach and every point drawn, with
 /// the interactions' target and gradient arrow. The widget maps pointer
@@ -135,15 +133,15 @@ fn scene(analysis: &Analysis) -> PlotScene {
         outline.move_to(frame.to_px(analysis.tip - major));
         outline.line_to(frame.to_px(analysis.tip + major));
     } else {
-        for index in 0..ELLIPSE_POINTS {
-            let angle = std::f64::consts::TAU * index as f64 / ELLIPSE_POINTS as f64;
-            let point = frame.to_px(analysis.tip + ellipse.point_at(angle) * ELLIPSE_SECONDS);
-            if index == 0 {
-                outline.move_to(point);
-            } else {
-                outline.line_to(point);
-            }
-        }
+        // Two half arcs, end to end of the major axis: the exact ellipse in a dozen numbers
+        // where a polygon needs well over a hundred, formatted on every update.
+        let major_px = frame.to_px(analysis.tip + major) - start_tip;
+        let minor_px = frame.to_px(analysis.tip + minor) - start_tip;
+        let radii = DVec2::new(major_px.length(), minor_px.length());
+        let rotation = major_px.y.atan2(major_px.x).to_degrees();
+        outline.move_to(start_tip + major_px);
+        outline.arc_to(radii, rotation, start_tip - major_px);
+        outline.arc_to(radii, rotation, start_tip + major_px);
         outline.close();
     }
     let mut exact_path = SvgPath::default();

@@ -4,7 +4,7 @@
 use kinematics::DVec2;
 use kinematics::format::fixed;
 
-use super::{Mark, SIZE, Tag, px};
+use super::{Mark, MarkMemo, SIZE, Tag, memoised, px};
 use crate::plot::path::{PathSink, SvgPath};
 
 /// Left and bottom margins hold tick labels; the plot area is square.
@@ -112,6 +112,15 @@ impl Frame {
 
     /// The frame, grid, axes through the origin, tick labels and axis labels.
     pub fn marks(&self, x_label: &'static str, y_label: &'static str) -> Vec<Mark> {
+        thread_local! {
+            static MEMO: MarkMemo<(Frame, &'static str, &'static str)> = const { MarkMemo::new(Vec::new()) };
+        }
+        memoised(&MEMO, (*self, x_label, y_label), || {
+            self.build_marks(x_label, y_label)
+        })
+    }
+
+    fn build_marks(&self, x_label: &'static str, y_label: &'static str) -> Vec<Mark> {
         let low = self.to_px(DVec2::splat(-self.half_width));
         let high = self.to_px(DVec2::splat(self.half_width));
         let origin = self.to_px(DVec2::ZERO);

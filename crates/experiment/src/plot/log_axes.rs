@@ -7,7 +7,7 @@ use kinematics::format::fixed;
 
 use super::axes::{INNER, LEFT, TOP};
 use super::path::{PathSink, SvgPath};
-use super::{Mark, Tag, px};
+use super::{Mark, MarkMemo, Tag, memoised, px};
 
 /// The most decades the y axis spans; the widget keeps this many labels.
 pub const MAX_Y_DECADES: usize = 12;
@@ -101,6 +101,15 @@ impl LogFrame {
 
     /// The frame, the decade grid, and the tick and axis labels.
     pub fn marks(&self, x_label: &'static str, y_label: &'static str) -> Vec<Mark> {
+        thread_local! {
+            static MEMO: MarkMemo<(LogFrame, &'static str, &'static str)> = const { MarkMemo::new(Vec::new()) };
+        }
+        memoised(&MEMO, (*self, x_label, y_label), || {
+            self.build_marks(x_label, y_label)
+        })
+    }
+
+    fn build_marks(&self, x_label: &'static str, y_label: &'static str) -> Vec<Mark> {
         let top_left = self.to_px(DVec2::new(f64::from(self.x_low), f64::from(self.y_high)));
         let bottom_right = self.to_px(DVec2::new(f64::from(self.x_high), f64::from(self.y_low)));
         let mut grid = SvgPath::default();

@@ -30,6 +30,23 @@ impl SvgPath {
     }
 }
 
+impl SvgPath {
+    /// An elliptical arc to `to` with semi-axes `radii`, the first turned by `rotation`
+    /// degrees, swept clockwise on screen along the shorter way round.
+    pub fn arc_to(&mut self, radii: DVec2, rotation: f64, to: DVec2) {
+        self.0.push_str(" A");
+        write_fixed(&mut self.0, radii.x, 2);
+        self.0.push(' ');
+        write_fixed(&mut self.0, radii.y, 2);
+        self.0.push(' ');
+        write_fixed(&mut self.0, rotation, 2);
+        self.0.push_str(" 0 1 ");
+        write_fixed(&mut self.0, to.x, 2);
+        self.0.push(' ');
+        write_fixed(&mut self.0, to.y, 2);
+    }
+}
+
 impl PathSink for SvgPath {
     fn move_to(&mut self, point: DVec2) {
         self.command('M', point);
