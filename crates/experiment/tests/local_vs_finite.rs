@@ -33,8 +33,7 @@ fn mark<'a>(scene: &'a Scene, plot: &str, key: &str) -> &'a Mark {
         .position(|spec| spec.key == plot)
         .expect("plot exists");
     scene.plots[index]
-        .marks
-        .iter()
+        .all_marks()
         .find(|mark| mark.key == key)
         .unwrap_or_else(|| panic!("mark {plot}/{key} exists"))
 }
@@ -457,8 +456,7 @@ fn overlays_off_hide_their_marks_and_keep_the_same_marks() {
         assert!(!description(&none, "arm").contains("ellipse"));
         for (a, b) in all.plots.iter().zip(&none.plots) {
             let keys = |plot: &experiment::PlotScene| {
-                plot.marks
-                    .iter()
+                plot.all_marks()
                     .map(|mark| {
                         (
                             mark.key,
@@ -497,10 +495,9 @@ fn no_state_shows_nan_or_negative_zero_in_the_new_views() {
             );
             for plot in &scene.plots {
                 let texts = std::iter::once(plot.description.as_str())
-                    .chain(plot.marks.iter().map(|mark| mark.text.as_str()))
+                    .chain(plot.all_marks().map(|mark| mark.text.as_str()))
                     .chain(
-                        plot.marks
-                            .iter()
+                        plot.all_marks()
                             .flat_map(|mark| mark.attrs.iter().map(|(_, v)| v.as_str())),
                     );
                 for text in texts {

@@ -41,8 +41,7 @@ fn extra<'a>(scene: &'a Scene, key: &str) -> &'a str {
 fn mark<'a>(scene: &'a Scene, plot: &str, key: &str) -> &'a Mark {
     let index = PLOTS.iter().position(|spec| spec.key == plot).unwrap();
     scene.plots[index]
-        .marks
-        .iter()
+        .all_marks()
         .find(|mark| mark.key == key)
         .unwrap_or_else(|| panic!("no mark {key}"))
 }

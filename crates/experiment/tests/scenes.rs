@@ -24,8 +24,7 @@ fn mark<'a>(scene: &'a Scene, plot: &str, key: &str) -> &'a experiment::plot::Ma
         .position(|spec| spec.key == plot)
         .expect("plot exists");
     scene.plots[index]
-        .marks
-        .iter()
+        .all_marks()
         .find(|mark| mark.key == key)
         .expect("mark exists")
 }
@@ -130,7 +129,7 @@ fn every_mark_stays_inside_its_frame() {
     let scene = view(&controls).unwrap();
     assert_eq!(scene.readout("linear"), Some("(2.000, 6.000)"));
     for plot in &scene.plots {
-        let frame = plot.marks.iter().find(|mark| mark.key == "frame").unwrap();
+        let frame = plot.all_marks().find(|mark| mark.key == "frame").unwrap();
         let number = |mark: &experiment::plot::Mark, name: &str| {
             mark.attrs
                 .iter()
@@ -144,8 +143,7 @@ fn every_mark_stays_inside_its_frame() {
         );
         assert_eq!(right - left, bottom - top, "square plot area");
         for mark in plot
-            .marks
-            .iter()
+            .all_marks()
             .filter(|mark| mark.class.starts_with("mark-"))
         {
             for (x_name, y_name) in [("cx", "cy"), ("x1", "y1"), ("x2", "y2"), ("x", "y")] {
@@ -196,8 +194,7 @@ fn marks_keep_the_same_keys_in_every_state() {
         let other = scene(preset);
         for (a, b) in reference.plots.iter().zip(&other.plots) {
             let keys = |plot: &experiment::PlotScene| {
-                plot.marks
-                    .iter()
+                plot.all_marks()
                     .map(|mark| {
                         (
                             mark.key,

@@ -177,7 +177,7 @@ fn markup(plots: &[PlotScene], readouts: &[Readout], parts: &Parts) -> String {
             hidden(parts.plots.contains(&key)),
             escape(spec.title)
         ));
-        for mark in &plot.marks {
+        for mark in plot.all_marks() {
             let tag = mark.tag.name();
             out.push_str(&format!(
                 "<{tag} class=\"{}\" data-key=\"{}\"></{tag}>",

@@ -97,6 +97,8 @@ struct Inner {
 struct Cache {
     texts: Vec<String>,
     marks: Vec<Vec<MarkCache>>,
+    /// Each plot's axes as last written.
+    axes: Vec<Option<Rc<[experiment::plot::Mark]>>>,
 }
 
 #[derive(Default, Clone)]
@@ -616,22 +618,36 @@ impl Inner {
             }
         }
         self.cache.marks.resize(scene.plots.len(), Vec::new());
-        for ((plot, plot_elements), cache) in scene
+        let cache_axes = &self.cache.axes;
+        for (index, ((plot, plot_elements), cache)) in scene
             .plots
             .iter()
             .zip(&elements.plots)
             .zip(&mut self.cache.marks)
+            .enumerate()
         {
-            cache.resize(plot.marks.len(), MarkCache::default());
+            cache.resize(plot.axes.len() + plot.marks.len(), MarkCache::default());
+            // The view model hands back the very same axes while the range holds: nothing
+            // of them can have changed, so they are not even compared.
+            let axes_written = cache_axes
+                .get(index)
+                .and_then(Option::as_ref)
+                .is_some_and(|written| Rc::ptr_eq(written, &plot.axes));
+            let skip = if axes_written { plot.axes.len() } else { 0 };
             for ((mark, element), cached) in plot
-                .marks
-                .iter()
+                .all_marks()
                 .zip(&plot_elements.marks)
                 .zip(cache.iter_mut())
+                .skip(skip)
             {
                 apply_mark(element, mark, cached);
             }
         }
+        self.cache.axes = scene
+            .plots
+            .iter()
+            .map(|plot| Some(Rc::clone(&plot.axes)))
+            .collect();
         for (preset, button) in &elements.preset_buttons {
             let pressed = Preset::matching(&self.controls) == Some(*preset);
             let _ = button.set_attribute("aria-pressed", if pressed { "true" } else { "false" });

@@ -154,7 +154,8 @@ fn scene(analysis: &Analysis) -> PlotScene {
         }
     }
 
-    let mut marks = frame.marks("x (m)", "y (m)");
+    let axes = frame.marks("x (m)", "y (m)");
+    let mut marks = Vec::new();
     marks.extend([
         Mark::new("reach", Tag::Circle, "mark-reach")
             .attr("cx", px(shoulder.x))
@@ -255,6 +256,7 @@ fn scene(analysis: &Analysis) -> PlotScene {
     ];
     PlotScene {
         description,
+        axes,
         marks,
         table,
     }

@@ -1,6 +1,8 @@
 //! Square, equal-scale axes that fit their data with nice round limits, and
 //! the grid, tick and label marks that go with them.
 
+use std::rc::Rc;
+
 use kinematics::DVec2;
 use kinematics::format::fixed;
 
@@ -111,7 +113,7 @@ impl Frame {
     }
 
     /// The frame, grid, axes through the origin, tick labels and axis labels.
-    pub fn marks(&self, x_label: &'static str, y_label: &'static str) -> Vec<Mark> {
+    pub fn marks(&self, x_label: &'static str, y_label: &'static str) -> Rc<[Mark]> {
         thread_local! {
             static MEMO: MarkMemo<(Frame, &'static str, &'static str)> = const { MarkMemo::new(Vec::new()) };
         }

@@ -95,7 +95,8 @@ fn scene(analysis: &Analysis) -> PlotScene {
         "The linear step is exact here".to_owned()
     };
 
-    let mut marks = frame.marks("Δt (s)", "error (m)");
+    let axes = frame.marks("Δt (s)", "error (m)");
+    let mut marks = Vec::new();
     marks.extend([
         Mark::new("reference", Tag::Path, "mark-reference")
             .attr("d", reference.clone().unwrap_or_default().0)
@@ -139,6 +140,7 @@ fn scene(analysis: &Analysis) -> PlotScene {
     ]);
     PlotScene {
         description: describe(analysis, &frame, has_curve, current_shown),
+        axes,
         marks,
         table,
     }

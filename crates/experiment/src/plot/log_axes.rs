@@ -2,6 +2,8 @@
 //! data, and the grid and labels that go with them. A power law e = c·Δtᵏ
 //! is a straight line of slope k here.
 
+use std::rc::Rc;
+
 use kinematics::DVec2;
 use kinematics::format::fixed;
 
@@ -100,7 +102,7 @@ impl LogFrame {
     }
 
     /// The frame, the decade grid, and the tick and axis labels.
-    pub fn marks(&self, x_label: &'static str, y_label: &'static str) -> Vec<Mark> {
+    pub fn marks(&self, x_label: &'static str, y_label: &'static str) -> Rc<[Mark]> {
         thread_local! {
             static MEMO: MarkMemo<(LogFrame, &'static str, &'static str)> = const { MarkMemo::new(Vec::new()) };
         }

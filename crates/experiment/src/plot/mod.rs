@@ -14,6 +14,8 @@ pub mod path;
 pub mod svg;
 pub mod velocity;
 
+use std::rc::Rc;
+
 use crate::analysis::Analysis;
 use crate::options::Overlay;
 
@@ -133,11 +135,21 @@ pub struct LegendEntry {
 pub struct PlotScene {
     /// A text description with the live values, for readers who cannot see the plot.
     pub description: String,
-    /// The marks, always the same keys in the same order.
+    /// The frame, grid, ticks and axis labels, drawn first. Shared: they depend only on the
+    /// plot's range, which most updates leave as it was.
+    pub axes: Rc<[Mark]>,
+    /// The marks of the data, drawn over the axes.
     pub marks: Vec<Mark>,
     /// The plotted values as table rows, a header cell then one cell per
     /// column of [`PlotSpec::table_columns`]; always the same number of rows.
     pub table: Vec<Vec<String>>,
+}
+
+impl PlotScene {
+    /// Every mark in drawing order, the axes first: always the same keys in the same order.
+    pub fn all_marks(&self) -> impl Iterator<Item = &Mark> {
+        self.axes.iter().chain(&self.marks)
+    }
 }
 
 /// What never changes about a plot, and how to draw its scene.
@@ -165,9 +177,9 @@ pub(crate) fn point_row(label: &str, point: kinematics::DVec2) -> Vec<String> {
 }
 
 /// Recent results of a pure function that builds marks, kept per thread.
-pub(crate) type MarkMemo<K> = std::cell::RefCell<Vec<(K, Vec<Mark>)>>;
+pub(crate) type MarkMemo<K> = std::cell::RefCell<Vec<(K, Rc<[Mark]>)>>;
 
-/// `build()`, or a copy of what it returned for an equal `key` not long ago.
+/// `build()`, or what it returned for an equal `key` not long ago.
 ///
 /// The axes of a plot depend only on its range, which stays put through most of a drag, yet
 /// formatting their grid and ticks is a third of an update's cost. Results are the same either
@@ -176,17 +188,17 @@ pub(crate) fn memoised<K: PartialEq + Copy + 'static>(
     memo: &'static std::thread::LocalKey<MarkMemo<K>>,
     key: K,
     build: impl FnOnce() -> Vec<Mark>,
-) -> Vec<Mark> {
+) -> Rc<[Mark]> {
     memo.with(|memo| {
         if let Some((_, marks)) = memo.borrow().iter().find(|(seen, _)| *seen == key) {
-            return marks.clone();
+            return Rc::clone(marks);
         }
-        let marks = build();
+        let marks: Rc<[Mark]> = build().into();
         let mut memo = memo.borrow_mut();
         if memo.len() >= 4 {
             memo.remove(0);
         }
-        memo.push((key, marks.clone()));
+        memo.push((key, Rc::clone(&marks)));
         marks
     })
 }

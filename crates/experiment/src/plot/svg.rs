@@ -18,7 +18,7 @@ pub fn render_svg(spec: &PlotSpec, scene: &PlotScene) -> String {
         escape(spec.title),
         escape(&scene.description)
     ));
-    for mark in &scene.marks {
+    for mark in scene.all_marks() {
         write_mark(&mut out, mark);
     }
     out.push_str("</svg>\n");

@@ -72,7 +72,8 @@ fn scene(analysis: &Analysis) -> PlotScene {
     ];
     let frame = frame(analysis);
 
-    let mut marks = frame.marks("vₓ (m/s)", "vᵧ (m/s)");
+    let axes = frame.marks("vₓ (m/s)", "vᵧ (m/s)");
+    let mut marks = Vec::new();
     let null_space = match analysis.singularity {
         Singularity::RankOne {
             null_rates,
@@ -144,6 +145,7 @@ fn scene(analysis: &Analysis) -> PlotScene {
     ];
     PlotScene {
         description,
+        axes,
         marks,
         table,
     }
