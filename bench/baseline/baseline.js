@@ -67,11 +67,11 @@ const SWATCHES = {
 };
 const HALF_PI = Math.PI / 2;
 const LEFT = 44, TOP = 12, INNER = 264, MAX_TICKS = 11;
-const ELLIPSE_SECONDS = 0.5, ELLIPSE_POINTS = 72, PATH_POINTS = 33;
+const ELLIPSE_SECONDS = 0.5, PATH_POINTS = 33;
 const FLOOR = 2 * 1e-12; // error floor: reach × 10⁻¹²
 const SLOPE_RATIO = 1.05;
 const TARGET = [1, 2]; // the default loss target, hidden while interactions are off
-const TWENTIETH_DECADE = 1.1220184543019633;
+const TENTH_DECADE = 1.2589254117941672;
 
 // ---------------------------------------------------------------- numbers as text
 
@@ -218,10 +218,10 @@ function analyse(values, fraction) {
     s.ellipse = ellipseOf(col0, col1);
   }
   s.step = finiteStep(s, dt);
-  // The step error at 61 durations, 20 a decade from 1 ms to 1 s, and its slope at Δt.
+  // The step error at 31 durations, 10 a decade from 1 ms to 1 s, and its slope at Δt.
   s.samples = [];
-  for (let i = 0; i < 61; i += 1) {
-    const duration = i < 60 ? [1e-3, 1e-2, 1e-1][Math.floor(i / 20)] * powi(TWENTIETH_DECADE, i % 20) : 1;
+  for (let i = 0; i < 31; i += 1) {
+    const duration = i < 30 ? [1e-3, 1e-2, 1e-1][Math.floor(i / 10)] * powi(TENTH_DECADE, i % 10) : 1;
     s.samples.push([duration, finiteStep(s, duration).error]);
   }
   if (rate1 === 0 && rate2 === 0) s.slope = 'none: rates are zero';
@@ -381,13 +381,13 @@ function armPlot(s, fraction) {
   if (degenerate) {
     outline = path([f.at(sub(s.tip, major)), f.at(add(s.tip, major))]);
   } else {
-    const points = [];
-    for (let i = 0; i < ELLIPSE_POINTS; i += 1) {
-      const angle = (2 * Math.PI * i) / ELLIPSE_POINTS;
-      const [sin, cos] = [Math.sin(angle), Math.cos(angle)];
-      points.push(f.at(add(s.tip, mul(add(mul(semi[0], cos), mul(semi[1], sin)), ELLIPSE_SECONDS))));
-    }
-    outline = path(points, true);
+    // Two half arcs between the ends of the major axis, as the widget draws it.
+    const majorPx = sub(f.at(add(s.tip, major)), startTip);
+    const minorPx = sub(f.at(add(s.tip, minor)), startTip);
+    const radii = `${fixed(Math.hypot(...majorPx), 2)} ${fixed(Math.hypot(...minorPx), 2)} ${fixed((Math.atan2(majorPx[1], majorPx[0]) * 180) / Math.PI, 2)} 0 1`;
+    const [from, to] = [add(startTip, majorPx), sub(startTip, majorPx)];
+    const at = (p) => `${fixed(p[0], 2)} ${fixed(p[1], 2)}`;
+    outline = `M${at(from)} A${radii} ${at(to)} A${radii} ${at(from)} Z`;
   }
   const cross = `${path([sub(target, [8, 0]), add(target, [8, 0])])} ${path([sub(target, [0, 8]), add(target, [0, 8])])}`;
   const marks = axisMarks(f, 'x (m)', 'y (m)');
@@ -535,7 +535,7 @@ function convergencePlot(s) {
       : `The joints move, but the linear prediction stays within ${powerOfTen(-12)} m of the exact step at every Δt, so there is no curve to draw.`;
     return [`${axes} ${why}`, marks, table];
   }
-  const span = `The error grows from ${errorText(s.samples[0][1])} m at 0.001 s to ${errorText(s.samples[60][1])} m at 1 s.`;
+  const span = `The error grows from ${errorText(s.samples[0][1])} m at 0.001 s to ${errorText(s.samples[30][1])} m at 1 s.`;
   let currentText;
   if (currentShown) {
     const slope = s.slopeValue !== undefined && s.slopeValue !== null

@@ -135,8 +135,8 @@ test.describe('convergence plot', () => {
     // On screen, the curve over its first decade and the reference band both rise two
     // decades of error per decade of Δt: halving Δt quarters the error.
     const points = await pathPoints(curve);
-    expect(points).toHaveLength(61);
-    expect(await decadeSlope(page, points[0], points[20])).toBeCloseTo(2, 1);
+    expect(points).toHaveLength(31);
+    expect(await decadeSlope(page, points[0], points[10])).toBeCloseTo(2, 1);
     const band = await pathPoints(plotMark(page, 'convergence', 'reference'));
     expect(await decadeSlope(page, band[0], band[1])).toBeCloseTo(2, 2);
     // The band passes through the current point.
@@ -173,7 +173,7 @@ test.describe('convergence plot', () => {
     const curve = plotMark(page, 'convergence', 'curve');
     await expectDrawn(curve);
     const points = await pathPoints(curve);
-    expect(await decadeSlope(page, points[0], points[20])).toBeCloseTo(2, 1);
+    expect(await decadeSlope(page, points[0], points[10])).toBeCloseTo(2, 1);
     await expectCleanNumbers(page);
     await screenshot(page, 'local-null-motion');
   });

@@ -11,16 +11,18 @@ use crate::manipulation::settle;
 use crate::manipulation_view::{ManipulationAnalysis, analyse_manipulation};
 use crate::options::ViewOptions;
 
-/// Durations on the convergence curve: 20 per decade from 10⁻³ s to 1 s.
-pub const CURVE_POINTS: usize = 61;
+/// Durations on the convergence curve: 10 per decade from 10⁻³ s to 1 s. Each segment then
+/// spans about 9 px of the plot, smooth even where fast rates bend the curve, at half the
+/// finite steps and coordinates per update of 20 per decade.
+pub const CURVE_POINTS: usize = 31;
 /// Points on the exact tip path over the step, enough for a smooth arc.
 pub const PATH_POINTS: usize = 33;
 
 /// The first duration of each decade on the curve; the rest of a decade are
-/// multiples of 10^(1/20), so no general power function is needed.
+/// multiples of 10^(1/10), so no general power function is needed.
 const DECADES: [f64; 3] = [1e-3, 1e-2, 1e-1];
-const PER_DECADE: usize = 20;
-const TWENTIETH_DECADE: f64 = 1.122_018_454_301_963_3;
+const PER_DECADE: usize = 10;
+const TENTH_DECADE: f64 = 1.258_925_411_794_167_2;
 
 /// The kinematics of one experiment state.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -132,7 +134,7 @@ pub fn analyse_with(controls: &Controls, options: &ViewOptions) -> Result<Analys
 /// The durations of the convergence curve, in order.
 pub fn curve_durations() -> [f64; CURVE_POINTS] {
     std::array::from_fn(|index| match DECADES.get(index / PER_DECADE) {
-        Some(decade) => decade * TWENTIETH_DECADE.powi((index % PER_DECADE) as i32),
+        Some(decade) => decade * TENTH_DECADE.powi((index % PER_DECADE) as i32),
         None => 1.0,
     })
 }

@@ -244,7 +244,7 @@ fn the_default_state_reads_slope_two_and_the_curve_runs_parallel_to_the_referenc
     let curve = path_points(attr(mark(&default, "convergence", "curve"), "d"));
     assert_eq!(curve.len(), experiment::CURVE_POINTS);
     // Over the first decade the curve rises two decades per decade.
-    let small = decade_slope(&default, curve[0], curve[20]);
+    let small = decade_slope(&default, curve[0], curve[10]);
     assert!((small - 2.0).abs() < 0.01, "{small}");
     // The current point sits on the reference line and on the curve at 0.2 s.
     let current = centre(mark(&default, "convergence", "current"));
@@ -280,7 +280,7 @@ fn the_regime_ends_for_fast_rates_over_long_steps() {
     let slope: f64 = scene.readout("slope").unwrap().parse().unwrap();
     assert!(slope < 1.0, "{slope}");
     let curve = path_points(attr(mark(&scene, "convergence", "curve"), "d"));
-    let late = decade_slope(&scene, curve[50], curve[60]);
+    let late = decade_slope(&scene, curve[20], curve[30]);
     assert!(late < 1.8, "the curve bends away from slope 2: {late}");
 }
 
