@@ -565,7 +565,7 @@ function markup(plotScenes) {
     + '<fieldset class="controls"><legend>Joint angles, rates and step</legend>';
   for (const c of CONTROLS) {
     out += `<div class="control"><label for="slider-${c.key}">${c.label} (${c.unit})</label><div class="control-inputs">`
-      + `<input class="slider" type="range" id="slider-${c.key}" min="${fixed(c.min, c.decimals)}" max="${fixed(c.max, c.decimals)}" step="${fixed(c.step, c.decimals)}" data-control="${c.key}">`
+      + `<input class="slider" type="range" id="slider-${c.key}" name="${c.key}" min="${fixed(c.min, c.decimals)}" max="${fixed(c.max, c.decimals)}" step="${fixed(c.step, c.decimals)}" data-control="${c.key}">`
       + `<input class="number" type="text" inputmode="decimal" autocomplete="off" spellcheck="false" size="6" data-control="${c.key}" aria-label="${c.label}, exact value in ${c.spoken}">`
       + `<span class="unit" aria-hidden="true">${c.unit}</span></div></div>`;
   }
@@ -573,7 +573,7 @@ function markup(plotScenes) {
   for (const [key, label] of PRESETS) out += `<button type="button" class="preset" data-preset="${key}" aria-pressed="false">${label}</button>`;
   out += '<button type="button" class="preset reset" data-preset="reset">Reset</button></div></div><div class="plots">';
   PLOTS.forEach((plot, p) => {
-    out += `<figure class="plot-figure" data-plot="${plot.key}"><figcaption class="plot-title" id="caption-${plot.key}">${plot.title}</figcaption>`
+    out += `<figure class="plot-figure" data-figure="${plot.key}"><figcaption class="plot-title" id="caption-${plot.key}">${plot.title}</figcaption>`
       + `<svg class="plot plot-${plot.key}" viewBox="0 0 320 320" role="img" aria-labelledby="caption-${plot.key}" aria-describedby="description-${plot.key}">`;
     const [, marks, table] = plotScenes[p];
     for (const m of marks) out += `<${m.tag} class="${m.cls}" data-key="${m.key}"></${m.tag}>`;
@@ -597,8 +597,11 @@ function markup(plotScenes) {
   for (const [key, label, unit] of READOUTS) {
     out += `<div class="value-item"><dt>${label}</dt><dd><span class="value" data-readout="${key}"></span>${unit ? `<span class="unit">${unit}</span>` : ''}</dd></div>`;
   }
-  return `${out}</dl></div><p class="status"></p><div class="visually-hidden" aria-live="polite" data-role="announcement"></div>`;
+  return `${out}</dl></div><p class="status"></p><div class="visually-hidden" aria-live="polite" data-role="announcement"></div>${SHARE_MARKUP}`;
 }
+
+/** The widget's share and embed controls: static until a reader opens them, as in the widget. */
+const SHARE_MARKUP = '<div class="share-tools" role="group" aria-label="Share this state"><button type="button" class="share-button share-copy-link">Copy link to this state</button><button type="button" class="share-button share-toggle" aria-expanded="false" aria-controls="share-panel">Embed this state</button><span class="share-status" role="status"></span></div><div class="share-panel" id="share-panel" hidden><div class="share-item"><label for="share-link">Link to the lesson, opened in this state</label><textarea id="share-link" class="share-text" rows="2" readonly spellcheck="false"></textarea><button type="button" class="share-button share-copy" data-field="0">Copy link</button></div><div class="share-item"><label for="share-iframe">Iframe, for an LMS or any editor that removes scripts</label><textarea id="share-iframe" class="share-text" rows="4" readonly spellcheck="false"></textarea><button type="button" class="share-button share-copy" data-field="1">Copy iframe</button></div><div class="share-item"><label for="share-element">Script and element, for a page that allows scripts</label><textarea id="share-element" class="share-text" rows="4" readonly spellcheck="false"></textarea><button type="button" class="share-button share-copy" data-field="2">Copy element</button></div></div>';
 
 class BaselineArm extends HTMLElement {
   connectedCallback() {

@@ -11,6 +11,20 @@ use glam::DVec2;
 /// The largest number of decimals [`fixed`] prints; more are treated as this.
 pub const MAX_DECIMALS: u8 = 9;
 
+/// 10⁰ … 10⁹, one per number of decimals up to [`MAX_DECIMALS`].
+const POWERS_OF_TEN: [u64; MAX_DECIMALS as usize + 1] = [
+    1,
+    10,
+    100,
+    1_000,
+    10_000,
+    100_000,
+    1_000_000,
+    10_000_000,
+    100_000_000,
+    1_000_000_000,
+];
+
 /// Beyond this magnitude the fixed-point digits are not meaningful.
 const LIMIT: f64 = 1e15;
 
@@ -44,14 +58,19 @@ pub fn write_fixed(out: &mut String, value: f64, decimals: u8) {
         return;
     }
     let decimals = decimals.min(MAX_DECIMALS);
-    let scale = 10u64.pow(u32::from(decimals));
+    let scale = POWERS_OF_TEN[usize::from(decimals)];
     // The whole part and the fraction are rounded separately: below 10¹⁵ the
     // whole part fits a u64 and the fraction is exact in f64, whereas
     // |value| · 10⁹ would overflow u64 for values as small as 2·10¹⁰.
+    // Conversions rather than `trunc` and `round`, which are library calls in
+    // WebAssembly (and on baseline x86-64); below 2⁵³ both ways are exact.
     let magnitude = value.abs();
-    let whole_part = magnitude.trunc();
-    let mut whole = whole_part as u64;
-    let mut fraction = ((magnitude - whole_part) * scale as f64).round() as u64;
+    let mut whole = magnitude as u64;
+    let scaled = (magnitude - whole as f64) * scale as f64;
+    let mut fraction = scaled as u64;
+    if scaled - fraction as f64 >= 0.5 {
+        fraction += 1;
+    }
     if fraction >= scale {
         whole += 1;
         fraction -= scale;

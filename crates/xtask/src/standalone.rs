@@ -54,8 +54,13 @@ pub(crate) fn write(dist: &Path) -> Result<()> {
             }
             continue;
         }
-        // A link to the lesson points at a page that is not in the file.
-        if line.contains("href=\"index.html\"") {
+        // A link to the lesson points at a page that is not in the file, and the preloaded
+        // module and glue are inlined.
+        if line.contains("href=\"index.html\"")
+            || trimmed.starts_with("<link rel=\"preload\"")
+            || trimmed.starts_with("<link rel=\"modulepreload\"")
+            || trimmed.starts_with("<!-- Fetched at once")
+        {
             continue;
         }
         out.push_str(line);

@@ -128,7 +128,7 @@ fn scene(analysis: &Analysis) -> PlotScene {
     let exact = frame.to_px(step.exact);
     let linear_now = frame.to_px(motion.linear);
 
-    let mut outline = SvgPath::default();
+    let mut outline = SvgPath::with_points(4);
     if ellipse.is_degenerate() {
         outline.move_to(frame.to_px(analysis.tip - major));
         outline.line_to(frame.to_px(analysis.tip + major));
@@ -144,7 +144,7 @@ fn scene(analysis: &Analysis) -> PlotScene {
         outline.arc_to(radii, rotation, start_tip + major_px);
         outline.close();
     }
-    let mut exact_path = SvgPath::default();
+    let mut exact_path = SvgPath::with_points(motion.path.len());
     for (index, point) in motion.path.iter().enumerate() {
         let point = frame.to_px(*point);
         if index == 0 {

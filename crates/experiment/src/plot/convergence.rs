@@ -64,7 +64,7 @@ fn scene(analysis: &Analysis) -> PlotScene {
     );
     let has_curve = samples.iter().any(|sample| sample.error >= floor);
 
-    let mut curve = SvgPath::default();
+    let mut curve = SvgPath::with_points(samples.len());
     for (index, sample) in samples.iter().enumerate() {
         let point = frame.point_px(sample.duration, sample.error);
         if index == 0 {

@@ -31,6 +31,11 @@ impl SvgPath {
 }
 
 impl SvgPath {
+    /// An empty path with room for `points` points, so a long curve is not copied as it grows.
+    pub fn with_points(points: usize) -> SvgPath {
+        SvgPath(String::with_capacity(points * 16))
+    }
+
     /// An elliptical arc to `to` with semi-axes `radii`, the first turned by `rotation`
     /// degrees, swept clockwise on screen along the shorter way round.
     pub fn arc_to(&mut self, radii: DVec2, rotation: f64, to: DVec2) {
