@@ -574,7 +574,7 @@ function markup(plotScenes) {
   out += '<button type="button" class="preset reset" data-preset="reset">Reset</button></div></div><div class="plots">';
   PLOTS.forEach((plot, p) => {
     out += `<figure class="plot-figure" data-figure="${plot.key}"><figcaption class="plot-title" id="caption-${plot.key}">${plot.title}</figcaption>`
-      + `<svg class="plot plot-${plot.key}" viewBox="0 0 320 320" role="img" aria-labelledby="caption-${plot.key}" aria-describedby="description-${plot.key}">`;
+      + `<svg class="plot plot-${plot.key}" data-plot="${plot.key}" viewBox="0 0 320 320" role="img" aria-labelledby="caption-${plot.key}" aria-describedby="description-${plot.key}">`;
     const [, marks, table] = plotScenes[p];
     for (const m of marks) out += `<${m.tag} class="${m.cls}" data-key="${m.key}"></${m.tag}>`;
     out += `</svg>${p === 0 ? MOTION : ''}<ul class="legend">`;
@@ -591,13 +591,13 @@ function markup(plotScenes) {
   out += '</div></div><div class="readouts"><table class="jacobian"><caption>Jacobian J (m/rad)</caption>'
     + '<thead><tr><td></td><th scope="col">∂/∂q₁</th><th scope="col">∂/∂q₂</th></tr></thead><tbody>';
   ['x', 'y'].forEach((label, row) => {
-    out += `<tr><th scope="row">${label}</th><td data-cell="${row}0"></td><td data-cell="${row}1"></td></tr>`;
+    out += `<tr><th scope="row">${label}</th><td data-cell="${row}0" data-readout="j${row + 1}1"></td><td data-cell="${row}1" data-readout="j${row + 1}2"></td></tr>`;
   });
   out += '</tbody></table><dl class="values">';
   for (const [key, label, unit] of READOUTS) {
     out += `<div class="value-item"><dt>${label}</dt><dd><span class="value" data-readout="${key}"></span>${unit ? `<span class="unit">${unit}</span>` : ''}</dd></div>`;
   }
-  return `${out}</dl></div><p class="status"></p><div class="visually-hidden" aria-live="polite" data-role="announcement"></div>${SHARE_MARKUP}`;
+  return `${out}</dl></div><p class="status" data-readout="status"></p><div class="visually-hidden" aria-live="polite" data-role="announcement"></div>${SHARE_MARKUP}`;
 }
 
 /** The widget's share and embed controls: static until a reader opens them, as in the widget. */
