@@ -19,7 +19,11 @@ test('the lesson shows the figures of the worked example, the finite step and th
 }) => {
   await page.goto('/index.html');
   const text = (await page.locator('main').textContent()) ?? '';
-  for (const figure of ['0.995004', '1.099833', '0.004999', '0.998750', '1.049979', '0.001250', '1.990008', '0.924758', '1.022186']) {
+  const figures = [
+    '0.995004', '1.099833', '0.004999', '0.998750', '1.049979', '0.001250', '1.990008',
+    '0.924758', '1.022186', '0.925', '1.025', '0.025', '0.075', '0.500000', '1.000000', '6.4210',
+  ];
+  for (const figure of figures) {
     expect(text, `the lesson mentions ${figure}`).toContain(figure);
   }
 });
