@@ -12,6 +12,27 @@ function clipboardText(page: Page): Promise<string> {
   return page.evaluate(() => navigator.clipboard.readText());
 }
 
+/**
+ * Copies one snippet from the embed panel for `STATE`, then opens a course page of the
+ * author's own at `/fixtures/pasted.html` that holds nothing but the pasted snippet.
+ */
+async function pasteSnippet(page: Page, baseURL: string, kind: 'element' | 'iframe'): Promise<void> {
+  await openWidget(page, `/embed.html?${STATE}`);
+  await host(page).getByRole('button', { name: 'Embed this state' }).click();
+  await host(page).getByRole('button', { name: `Copy ${kind}` }).click();
+  const copied = kind === 'element' ? 'Element snippet copied.' : 'Iframe snippet copied.';
+  await expect(host(page).locator('.share-status')).toHaveText(copied);
+  // The element gets the id the shared readout helpers look for.
+  const snippet = (await clipboardText(page)).replace('<jacobian-arm', '<jacobian-arm id="experiment-widget"');
+  await page.route(`${baseURL}/fixtures/pasted.html`, (route) =>
+    route.fulfill({
+      contentType: 'text/html',
+      body: `<!doctype html><html lang="en"><title>Pasted</title><body>${snippet}</body></html>`,
+    }),
+  );
+  await page.goto('/fixtures/pasted.html');
+}
+
 test.describe('share and embed', () => {
   test.beforeEach(async ({ context, baseURL }) => {
     await context.grantPermissions(['clipboard-read', 'clipboard-write'], { origin: baseURL });
@@ -65,23 +86,7 @@ test.describe('share and embed', () => {
   });
 
   test('the copied element snippet, pasted into a page, shows that state', async ({ page, baseURL }) => {
-    await openWidget(page, `/embed.html?${STATE}`);
-    await host(page).getByRole('button', { name: 'Embed this state' }).click();
-    await host(page).getByRole('button', { name: 'Copy element' }).click();
-    await expect(host(page).locator('.share-status')).toHaveText('Element snippet copied.');
-    const snippet = await clipboardText(page);
-
-    // A course page of the author's own that holds nothing but the pasted snippet.
-    await page.route(`${baseURL}/fixtures/pasted-element.html`, (route) =>
-      route.fulfill({
-        contentType: 'text/html',
-        body: `<!doctype html><html lang="en"><title>Pasted</title><body>${snippet.replace(
-          '<jacobian-arm',
-          '<jacobian-arm id="experiment-widget"',
-        )}</body></html>`,
-      }),
-    );
-    await page.goto('/fixtures/pasted-element.html');
+    await pasteSnippet(page, baseURL!, 'element');
     await expectFigures(page, STATE_FIGURES);
   });
 
@@ -89,19 +94,7 @@ test.describe('share and embed', () => {
     page,
     baseURL,
   }) => {
-    await openWidget(page, `/embed.html?${STATE}`);
-    await host(page).getByRole('button', { name: 'Embed this state' }).click();
-    await host(page).getByRole('button', { name: 'Copy iframe' }).click();
-    await expect(host(page).locator('.share-status')).toHaveText('Iframe snippet copied.');
-    const snippet = await clipboardText(page);
-
-    await page.route(`${baseURL}/fixtures/pasted-iframe.html`, (route) =>
-      route.fulfill({
-        contentType: 'text/html',
-        body: `<!doctype html><html lang="en"><title>Pasted</title><body>${snippet}</body></html>`,
-      }),
-    );
-    await page.goto('/fixtures/pasted-iframe.html');
+    await pasteSnippet(page, baseURL!, 'iframe');
     await expect(page.locator('iframe')).toHaveAttribute('title', /two-link arm/);
     const frame = page.frameLocator('iframe');
     await expect(frame.locator('span[data-readout=tip]')).toHaveText('(0.866, 1.500)');
