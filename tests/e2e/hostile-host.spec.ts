@@ -40,15 +40,51 @@ test.describe('on a hostile host page', () => {
         align: computed.textAlign,
         spacing: computed.letterSpacing,
         style: computed.fontStyle,
+        color: computed.color,
       };
     });
     expect(style.fontSize).toBeGreaterThan(12);
     expect(style.fontSize).toBeLessThan(20);
     expect(style).toMatchObject({ transform: 'none', spacing: 'normal', style: 'normal' });
-    expect(['start', 'left', 'right']).toContain(style.align);
-    const host = await worked.evaluate((element) => getComputedStyle(element).display);
-    expect(host).toBe('block');
+    expect(['start', 'left']).toContain(style.align);
+    // The page's red and lime text and its box for the element do not reach the widget.
+    const host = await worked.evaluate((element) => {
+      const computed = getComputedStyle(element);
+      const theme = computed.getPropertyValue('--ja-text').trim();
+      const probe = document.createElement('span');
+      probe.style.color = theme;
+      document.body.append(probe);
+      const themeColor = getComputedStyle(probe).color;
+      probe.remove();
+      return {
+        display: computed.display,
+        color: computed.color,
+        themeColor,
+        padding: computed.paddingTop,
+        border: `${computed.borderTopWidth} ${computed.borderTopStyle}`,
+      };
+    });
+    expect(host.display).toBe('block');
+    expect(host.color).toBe(host.themeColor);
+    expect(style.color).toBe(host.themeColor);
+    expect(host.padding).not.toBe('100px');
+    expect(host.border).toBe('1px solid');
     await page.screenshot({ path: testInfo.outputPath('hostile-host.png'), fullPage: true });
+  });
+
+  test('the page can still hide an experiment, with `hidden` or --ja-display', async ({ page }) => {
+    await page.goto(PAGE);
+    const worked = page.locator('jacobian-arm#worked');
+    await expect(readout(worked, 'tip')).toHaveText('(0.866, 1.500)');
+    await worked.evaluate((element) => element.setAttribute('hidden', ''));
+    await expect(worked).toBeHidden();
+    await worked.evaluate((element) => {
+      element.removeAttribute('hidden');
+      element.style.setProperty('--ja-display', 'none');
+    });
+    await expect(worked).toBeHidden();
+    await worked.evaluate((element) => element.style.removeProperty('--ja-display'));
+    await expect(readout(worked, 'tip')).toBeVisible();
   });
 
   test('each experiment responds to its own input and its change event carries its state', async ({

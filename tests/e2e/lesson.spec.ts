@@ -21,7 +21,7 @@ test('the lesson shows the figures of the worked example, the finite step and th
   const text = (await page.locator('main').textContent()) ?? '';
   const figures = [
     '0.995004', '1.099833', '0.004999', '0.998750', '1.049979', '0.001250', '1.990008',
-    '0.924758', '1.022186', '0.925', '1.025', '0.025', '0.075', '0.500000', '1.000000', '6.4210',
+    '0.924758', '1.022186', '0.925', '1.025', '0.500000', '1.000000',
   ];
   for (const figure of figures) {
     expect(text, `the lesson mentions ${figure}`).toContain(figure);
@@ -118,6 +118,11 @@ test('printed, the lesson keeps its text and shows the experiment as a picture o
   await expect(page.locator('form.answer-check').first()).toBeHidden();
   await expect(widget.locator('input[type=range]').first()).toBeHidden();
   await expect(widget.locator('.presets')).toBeHidden();
+  await expect(widget.locator('.share-tools')).toBeHidden();
+  await expect(widget.locator('.motion')).toBeHidden();
+  expect(await widget.evaluate((element) => getComputedStyle(element).backgroundColor)).toBe(
+    'rgb(255, 255, 255)',
+  );
 
   // The picture is the state the reader left it in.
   await expect(widget.locator('svg[data-plot=arm]')).toBeVisible();

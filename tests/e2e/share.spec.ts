@@ -6,6 +6,8 @@ import { expect, test, type Page } from '@playwright/test';
 import { expectFigures, host, numberField, openWidget, readout, slider } from './support/experiment';
 
 const STATE = 'q1=30&q2=60&rate1=0.50&rate2=1.00&dt=0.30';
+/** STATE as a pattern: its dots taken literally. */
+const STATE_PATTERN = STATE.replaceAll('.', '\\.');
 const STATE_FIGURES = { readouts: { tip: '(0.866, 1.500)', velocity: '(-1.750, 0.433)' } };
 
 function clipboardText(page: Page): Promise<string> {
@@ -45,7 +47,7 @@ test.describe('share and embed', () => {
     await host(page).getByRole('button', { name: 'Copy link to this state' }).click();
     await expect(host(page).locator('.share-status')).toHaveText('Link copied.');
     const link = await clipboardText(page);
-    expect(link).toMatch(new RegExp(`^http://[^/]+/index\\.html\\?${STATE}#experiment$`));
+    expect(link).toMatch(new RegExp(`^http://[^/]+/index\\.html\\?${STATE_PATTERN}#experiment$`));
 
     await page.goto(link);
     await expectFigures(page, STATE_FIGURES);
@@ -66,7 +68,7 @@ test.describe('share and embed', () => {
 
     const iframe = host(page).getByLabel(/^Iframe/);
     const element = host(page).getByLabel(/^Script and element/);
-    await expect(iframe).toHaveValue(new RegExp(`embed\\.html\\?${STATE.replaceAll('&', '&amp;')}"`));
+    await expect(iframe).toHaveValue(new RegExp(`embed\\.html\\?${STATE_PATTERN.replaceAll('&', '&amp;')}"`));
     await expect(iframe).toHaveValue(/ title="Interactive experiment: the Jacobian of a two-link arm"/);
     await expect(element).toHaveValue(/<script type="module" src="http:\/\/[^"]+\/js\/jacobian-arm\.js"><\/script>/);
     await expect(element).toHaveValue(/<jacobian-arm q1="30" q2="60" rate1="0\.50" rate2="1\.00" dt="0\.30"><\/jacobian-arm>/);
@@ -119,7 +121,27 @@ test.describe('share and embed', () => {
     ]);
     expect(selection[0]).toBe(0);
     expect(selection[1]).toBe(selection[2]);
-    await expect(field).toHaveValue(new RegExp(`index\\.html\\?${STATE}#experiment$`));
+    await expect(field).toHaveValue(new RegExp(`index\\.html\\?${STATE_PATTERN}#experiment$`));
+  });
+
+  test('when the page refuses the clipboard, the snippet is selected with the same note', async ({
+    page,
+  }) => {
+    // What an LMS frame without clipboard permission does: writeText rejects.
+    await page.addInitScript(() => {
+      Clipboard.prototype.writeText = () => Promise.reject(new DOMException('denied', 'NotAllowedError'));
+    });
+    await openWidget(page, `/embed.html?${STATE}`);
+    await host(page).getByRole('button', { name: 'Embed this state' }).click();
+    await host(page).getByRole('button', { name: 'Copy iframe' }).click();
+    await expect(host(page).locator('.share-status')).toContainText('Ctrl+C');
+    const field = host(page).getByLabel(/^Iframe/);
+    await expect(field).toBeFocused();
+    await expect(field).toHaveValue(/allow="clipboard-write"/);
+    // The widget still answers after the refusal.
+    await slider(page, 'q1').focus();
+    await page.keyboard.press('ArrowRight');
+    await expect(numberField(page, 'q1')).toHaveValue('31');
   });
 
   test('share="false" and the standalone file show no share controls', async ({ page }) => {

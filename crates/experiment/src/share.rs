@@ -43,7 +43,8 @@ impl Share {
             lesson_link: format!("{site}index.html?{query}#experiment"),
             iframe: format!(
                 "<iframe src=\"{}\" title=\"{FRAME_TITLE}\" width=\"100%\" \
-                 height=\"{FRAME_HEIGHT}\" style=\"border:0\" loading=\"lazy\"></iframe>",
+                 height=\"{FRAME_HEIGHT}\" style=\"border:0\" loading=\"lazy\" \
+                 allow=\"clipboard-write\"></iframe>",
                 escape(&format!("{site}embed.html?{query}"))
             ),
             element: format!(
@@ -55,11 +56,20 @@ impl Share {
     }
 }
 
-/// `site` with exactly one trailing slash, and without the query or fragment a page address
-/// may bring along.
+/// `site` with exactly one trailing slash, and without the query, fragment or page name
+/// (`…/index.html`) a page address may bring along.
 fn site_root(site: &str) -> String {
     let end = site.find(['?', '#']).unwrap_or(site.len());
     let mut root = site[..end].trim().to_owned();
+    // The path starts after the scheme's `//` and the host; a last segment with a dot in it
+    // is a file, so the site is the folder it sits in.
+    let path_start = root.find("//").map_or(0, |slashes| slashes + 2);
+    if let Some(path) = root[path_start..].find('/').map(|slash| path_start + slash) {
+        let last = root.rfind('/').unwrap_or(path);
+        if root[last + 1..].contains('.') {
+            root.truncate(last + 1);
+        }
+    }
     if !root.ends_with('/') {
         root.push('/');
     }
@@ -96,7 +106,7 @@ mod tests {
             "<iframe src=\"https://example.org/lesson/embed.html?q1=30&amp;q2=90&amp;rate1=0.50\
              &amp;rate2=-0.50&amp;dt=0.30\" title=\"Interactive experiment: the Jacobian of a \
              two-link arm\" width=\"100%\" height=\"1100\" style=\"border:0\" \
-             loading=\"lazy\"></iframe>"
+             loading=\"lazy\" allow=\"clipboard-write\"></iframe>"
         );
     }
 
@@ -119,6 +129,25 @@ mod tests {
                 .lesson_link
                 .starts_with("https://example.org/a/index.html?q1=0&")
         );
+    }
+
+    #[test]
+    fn a_page_of_the_site_stands_for_its_folder() {
+        for (given, site) in [
+            (
+                "https://example.org/lesson/index.html",
+                "https://example.org/lesson/",
+            ),
+            (
+                "https://example.org/embed.html?q1=3",
+                "https://example.org/",
+            ),
+            ("https://example.org", "https://example.org/"),
+            ("https://example.org/v1.2/", "https://example.org/v1.2/"),
+            ("file:///home/me/site/", "file:///home/me/site/"),
+        ] {
+            assert_eq!(site_root(given), site, "{given}");
+        }
     }
 
     #[test]

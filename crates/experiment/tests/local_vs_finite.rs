@@ -152,7 +152,9 @@ fn the_ellipse_is_a_closed_curve_at_full_rank_with_the_golden_axes() {
     let tip = centre(mark(&default, "arm", "tip"));
     let parts: Vec<&str> = d.split(['M', 'A', 'Z']).map(str::trim).collect();
     let numbers = |part: &str| -> Vec<f64> {
-        part.split(' ').map(|number| number.parse().unwrap()).collect()
+        part.split(' ')
+            .map(|number| number.parse().unwrap())
+            .collect()
     };
     assert_eq!(parts.len(), 5, "M, two arcs and Z: {d}");
     let start = numbers(parts[1]);
@@ -167,16 +169,26 @@ fn the_ellipse_is_a_closed_curve_at_full_rank_with_the_golden_axes() {
         };
         assert!((rx / scale / ELLIPSE_SECONDS - 1.618).abs() < 0.002, "{d}");
         assert!((ry / scale / ELLIPSE_SECONDS - 0.618).abs() < 0.002, "{d}");
-        assert!((rotation - direction).abs() < 0.05, "{rotation} vs {direction}");
+        assert!(
+            (rotation - direction).abs() < 0.05,
+            "{rotation} vs {direction}"
+        );
         assert_eq!((large, sweep), (0.0, 1.0));
     }
-    let ends = [(start[0], start[1]), (arcs[0][5], arcs[0][6]), (arcs[1][5], arcs[1][6])];
+    let ends = [
+        (start[0], start[1]),
+        (arcs[0][5], arcs[0][6]),
+        (arcs[1][5], arcs[1][6]),
+    ];
     for (x, y) in ends {
         let distance = (x - tip.0).hypot(y - tip.1) / scale / ELLIPSE_SECONDS;
         assert!((distance - 1.618).abs() < 0.002, "{distance}");
     }
     assert_eq!(ends[0], ends[2], "the outline closes where it started");
-    assert!((ends[0].0 + ends[1].0 - 2.0 * tip.0).abs() < 0.02, "ends opposite across the tip");
+    assert!(
+        (ends[0].0 + ends[1].0 - 2.0 * tip.0).abs() < 0.02,
+        "ends opposite across the tip"
+    );
     assert!(description(&default, "arm").contains("σ₁ = 1.618 and σ₂ = 0.618 m/rad"));
 }
 

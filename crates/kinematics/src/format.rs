@@ -62,8 +62,10 @@ pub fn write_fixed(out: &mut String, value: f64, decimals: u8) {
     // The whole part and the fraction are rounded separately: below 10¹⁵ the
     // whole part fits a u64 and the fraction is exact in f64, whereas
     // |value| · 10⁹ would overflow u64 for values as small as 2·10¹⁰.
-    // Conversions rather than `trunc` and `round`, which are library calls in
-    // WebAssembly (and on baseline x86-64); below 2⁵³ both ways are exact.
+    // Conversions rather than `f64::round`, a library call in WebAssembly (and,
+    // with `trunc`, on baseline x86-64); below 2⁵³ both ways are exact. Halves
+    // are judged after scaling, so 0.015 prints as 0.02, as a reader who typed
+    // it expects, though the nearest f64 lies just below 0.015.
     let magnitude = value.abs();
     let mut whole = magnitude as u64;
     let scaled = (magnitude - whole as f64) * scale as f64;
@@ -178,6 +180,8 @@ mod tests {
         assert_eq!(fixed(-0.5, 0), "-1");
         assert_eq!(fixed(1.25, 1), "1.3");
         assert_eq!(fixed(2.0, 2), "2.00");
+        assert_eq!(fixed(0.015, 2), "0.02");
+        assert_eq!(fixed(-2.5, 0), "-3");
     }
 
     #[test]

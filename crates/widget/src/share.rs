@@ -55,10 +55,6 @@ pub(crate) struct ShareControls {
     fields: [HtmlTextAreaElement; 3],
     /// The state the fields were last written for.
     shown_for: Option<Controls>,
-    /// The field the copy in flight came from, selected if the copy is refused.
-    copying: usize,
-    copied: Closure<dyn FnMut(JsValue)>,
-    refused: Closure<dyn FnMut(JsValue)>,
     _listeners: Vec<Listener>,
 }
 
@@ -77,20 +73,6 @@ pub(crate) fn attach(
     let field = |id: &str| -> Result<HtmlTextAreaElement, JsValue> {
         Ok(one(&format!("#{id}"))?.unchecked_into())
     };
-    let weak = Rc::downgrade(inner);
-    let copied = Closure::<dyn FnMut(JsValue)>::new(move |_| {
-        let Some(inner) = weak.upgrade() else { return };
-        if let Some(share) = inner.borrow().share.as_ref() {
-            share.status.set_text_content(Some(COPIED[share.copying]));
-        }
-    });
-    let weak = Rc::downgrade(inner);
-    let refused = Closure::<dyn FnMut(JsValue)>::new(move |_| {
-        if let Some(inner) = weak.upgrade() {
-            copy_by_hand(&inner);
-        }
-    });
-
     let toggle = one(".share-toggle")?;
     let mut listeners = Vec::new();
     let copy_link = one(".share-copy-link")?;
@@ -134,9 +116,6 @@ pub(crate) fn attach(
             field("share-element")?,
         ],
         shown_for: None,
-        copying: 0,
-        copied,
-        refused,
         _listeners: listeners,
     };
     inner.borrow_mut().share = Some(share);
@@ -183,46 +162,67 @@ impl ShareControls {
 }
 
 /// Copies field `which` (0 link, 1 iframe, 2 element) for the current state.
+///
+/// No borrow of the widget's state is held while page code can run (the clipboard getter and
+/// `writeText` may be the page's own, and focus events reach page listeners), so a listener
+/// that reads `state` meanwhile cannot find it borrowed.
 fn copy(inner: &Rc<RefCell<Inner>>, which: usize) {
-    let mut state = inner.borrow_mut();
-    let controls = state.controls;
-    let Some(share) = state.share.as_mut() else {
-        return;
+    let (text, status) = {
+        let mut state = inner.borrow_mut();
+        let controls = state.controls;
+        let Some(share) = state.share.as_mut() else {
+            return;
+        };
+        share.write(&controls);
+        share.status.set_text_content(None);
+        (share.fields[which].value(), share.status.clone())
     };
-    share.write(&controls);
-    share.copying = which;
-    share.status.set_text_content(None);
-    let text = share.fields[which].value();
-    // `navigator.clipboard` is missing outside secure contexts; calling into it
-    // there would throw through the module.
-    let clipboard = web_sys::window()
+    // Called through `Function`, whose calls report a throw as an `Err`: `navigator.clipboard`
+    // is missing outside secure contexts and a page may replace it.
+    let write = web_sys::window()
         .map(|window| window.navigator())
         .and_then(|navigator| js_sys::Reflect::get(&navigator, &"clipboard".into()).ok())
-        .filter(|clipboard| clipboard.is_object())
-        .map(JsCast::unchecked_into::<web_sys::Clipboard>);
-    match clipboard {
-        Some(clipboard) => {
-            let _ = clipboard
-                .write_text(&text)
-                .then2(&share.copied, &share.refused);
+        .filter(JsValue::is_object)
+        .and_then(|clipboard| {
+            let write_text = js_sys::Reflect::get(&clipboard, &"writeText".into()).ok()?;
+            let write_text = write_text.dyn_into::<js_sys::Function>().ok()?;
+            write_text.call1(&clipboard, &text.into()).ok()
+        })
+        .and_then(|promise| promise.dyn_into::<js_sys::Promise>().ok());
+    let Some(promise) = write else {
+        copy_by_hand(inner, which);
+        return;
+    };
+    // One pair of callbacks per copy, each freed once called; they hold the widget weakly,
+    // so a widget removed before the clipboard answers is simply not updated.
+    let copied = Closure::once_into_js(move |_: JsValue| {
+        status.set_text_content(Some(COPIED[which]));
+    });
+    let weak = Rc::downgrade(inner);
+    let refused = Closure::once_into_js(move |_: JsValue| {
+        if let Some(inner) = weak.upgrade() {
+            copy_by_hand(&inner, which);
         }
-        None => {
-            drop(state);
-            copy_by_hand(inner);
-        }
+    });
+    if let Ok(then) = js_sys::Reflect::get(&promise, &"then".into())
+        .and_then(|then| then.dyn_into::<js_sys::Function>())
+    {
+        let _ = then.call2(&promise, &copied, &refused);
     }
 }
 
-/// Opens the panel with the text to copy selected, and says how to copy it.
-fn copy_by_hand(inner: &Rc<RefCell<Inner>>) {
-    let mut state = inner.borrow_mut();
-    let controls = state.controls;
-    let Some(share) = state.share.as_mut() else {
-        return;
+/// Opens the panel with field `which` selected, and says how to copy it.
+fn copy_by_hand(inner: &Rc<RefCell<Inner>>, which: usize) {
+    let field = {
+        let mut state = inner.borrow_mut();
+        let controls = state.controls;
+        let Some(share) = state.share.as_mut() else {
+            return;
+        };
+        share.set_open(true, &controls);
+        share.status.set_text_content(Some(COPY_BY_HAND));
+        share.fields[which].clone()
     };
-    share.set_open(true, &controls);
-    let field = &share.fields[share.copying];
     let _ = field.focus();
     field.select();
-    share.status.set_text_content(Some(COPY_BY_HAND));
 }
