@@ -110,6 +110,11 @@ test('printed, the lesson keeps its text and shows the experiment as a picture o
   await page.goto('/?q1=30&q2=60&rate1=0.5&rate2=1&dt=0.3');
   const widget = page.locator('jacobian-arm#experiment-widget');
   await expect(widget.locator('span[data-readout=tip]')).toHaveText('(0.866, 1.500)');
+  const handsOn = page.locator('jacobian-arm#hands-on-widget');
+  const stepDown = handsOn.getByRole('button', { name: 'Step down the gradient' });
+  const handle = handsOn.locator('.handle').first();
+  await expect(stepDown).toBeVisible();
+  await expect(handle).toBeAttached();
   await page.emulateMedia({ media: 'print', colorScheme: 'dark' });
 
   // Paper is light whatever the screen scheme, and buttons that need a pointer are gone.
@@ -120,6 +125,10 @@ test('printed, the lesson keeps its text and shows the experiment as a picture o
   await expect(widget.locator('.presets')).toBeHidden();
   await expect(widget.locator('.share-tools')).toBeHidden();
   await expect(widget.locator('.motion')).toBeHidden();
+  // The hands-on copy prints its panels' figures but not its buttons and handles.
+  await expect(stepDown).toBeHidden();
+  await expect(handle).toBeHidden();
+  await expect(handsOn.locator('[data-readout=loss]')).toBeVisible();
   expect(await widget.evaluate((element) => getComputedStyle(element).backgroundColor)).toBe(
     'rgb(255, 255, 255)',
   );
