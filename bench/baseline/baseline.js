@@ -67,7 +67,7 @@ const SWATCHES = {
 };
 const HALF_PI = Math.PI / 2;
 const LEFT = 44, TOP = 12, INNER = 264, MAX_TICKS = 11;
-const ELLIPSE_SECONDS = 0.5, PATH_POINTS = 33;
+const ELLIPSE_SECONDS = 0.5, PATH_POINTS = 17;
 const FLOOR = 2 * 1e-12; // error floor: reach × 10⁻¹²
 const SLOPE_RATIO = 1.05;
 const TARGET = [1, 2]; // the default loss target, hidden while interactions are off
@@ -278,7 +278,11 @@ function statusSentence(s) {
 // ---------------------------------------------------------------- plots
 
 /** One SVG mark: its element, class and key, its attributes in order, text and visibility. */
-const mark = (tag, cls, key, attrs, visible = true, text = '') => ({ tag, cls, key, attrs, visible, text });
+// A hidden mark keeps its attribute names with its geometry at 0 (paths and point lists
+// empty) and no text, as the widget's do.
+const mark = (tag, cls, key, attrs, visible = true, text = '') => (visible
+  ? { tag, cls, key, attrs, visible, text }
+  : { tag, cls, key, attrs: attrs.map(([name]) => [name, name === 'd' || name === 'points' ? '' : '0']), visible, text: '' });
 const line = (cls, key, a, b, visible) => mark('line', cls, key, [['x1', px(a[0])], ['y1', px(a[1])], ['x2', px(b[0])], ['y2', px(b[1])]], visible);
 const circle = (cls, key, c, r, visible) => mark('circle', cls, key, [['cx', px(c[0])], ['cy', px(c[1])], ['r', px(r)]], visible);
 const square = (cls, key, c, h) => mark('rect', cls, key, [['x', px(c[0] - h)], ['y', px(c[1] - h)], ['width', px(2 * h)], ['height', px(2 * h)]]);

@@ -1,5 +1,7 @@
 //! Every number the experiment shows, computed once per update by the core.
 
+use std::cell::Cell;
+
 use kinematics::{
     Angles, Arm, Contributions, DMat2, DVec2, ErrorSample, FiniteStep, InputError, JointRates,
     LocalSlope, Pose, Singularity, VelocityEllipse, contributions, elbow_position, error_floor,
@@ -15,8 +17,9 @@ use crate::options::ViewOptions;
 /// spans about 9 px of the plot, smooth even where fast rates bend the curve, at half the
 /// finite steps and coordinates per update of 20 per decade.
 pub const CURVE_POINTS: usize = 31;
-/// Points on the exact tip path over the step, enough for a smooth arc.
-pub const PATH_POINTS: usize = 33;
+/// Points on the exact tip path over the step: 16 chords, within about a pixel of the arc
+/// even for the longest, fastest step the sliders allow.
+pub const PATH_POINTS: usize = 17;
 
 /// The first duration of each decade on the curve; the rest of a decade are
 /// multiples of 10^(1/10), so no general power function is needed.
@@ -145,6 +148,19 @@ fn convergence(
     rates: JointRates,
     duration: f64,
 ) -> Result<Convergence, InputError> {
+    // Nothing here depends on q₁ (see `kinematics::finite_step`), so it is computed with the
+    // shoulder at 0 and kept: while a reader drags the shoulder, the 31 steps are not redone.
+    type Key = (Arm, f64, JointRates, f64);
+    thread_local! {
+        static LAST: Cell<Option<(Key, Convergence)>> = const { Cell::new(None) };
+    }
+    let key = (*arm, angles.elbow(), rates, duration);
+    if let Some((seen, convergence)) = LAST.get()
+        && seen == key
+    {
+        return Ok(convergence);
+    }
+    let level = Angles::new(0.0, angles.elbow())?;
     let durations = curve_durations();
     let mut samples = [ErrorSample {
         duration: 0.0,
@@ -153,14 +169,16 @@ fn convergence(
     for (sample, duration) in samples.iter_mut().zip(durations) {
         *sample = ErrorSample {
             duration,
-            error: finite_step(arm, angles, rates, duration)?.error,
+            error: finite_step(arm, level, rates, duration)?.error,
         };
     }
-    Ok(Convergence {
+    let convergence = Convergence {
         samples,
-        slope: local_slope(arm, angles, rates, duration)?,
+        slope: local_slope(arm, level, rates, duration)?,
         floor: error_floor(arm),
-    })
+    };
+    LAST.set(Some((key, convergence)));
+    Ok(convergence)
 }
 
 fn motion(

@@ -10,7 +10,7 @@ use kinematics::{
 use crate::analysis::Analysis;
 use crate::controls::{ControlId, Controls};
 use crate::manipulation::{
-    DESCENT_STEP, Hold, Interaction, Manipulation, Resolved, SettingId, resolve,
+    DESCENT_STEP, Hold, Interaction, Interactions, Manipulation, Resolved, SettingId, resolve,
 };
 use crate::plot::manipulation::handle_positions;
 use crate::readouts::Readout;
@@ -98,7 +98,7 @@ pub struct HandleView {
 }
 
 /// Everything the interactions' panels show for one state.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct ManipulationScene {
     /// Readouts in [`MANIPULATION_READOUTS`] order.
     pub readouts: Vec<Readout>,
@@ -111,9 +111,13 @@ pub struct ManipulationScene {
     pub handles: Vec<HandleView>,
 }
 
-/// The interactions' readouts, notes and handle labels.
+/// The interactions' readouts, notes and handle labels; empty when no interaction is on, as
+/// there are no panels or handles to show them in.
 pub fn manipulation_scene(full: &Analysis) -> ManipulationScene {
     let analysis = &full.manipulation;
+    if analysis.state.interactions == Interactions::NONE {
+        return ManipulationScene::default();
+    }
     let controls = &full.controls;
     let (tip, elbow, velocity) = (full.tip, full.elbow, full.velocity);
     let rank = full.singularity.rank();

@@ -131,7 +131,7 @@ fn the_ellipse_collapses_to_a_segment_at_the_straight_arm() {
     assert!((tip.1 - points[1].1 - half).abs() < 0.02, "{points:?}");
     let minor = mark(&straight, "arm", "ellipse-minor");
     assert!(!minor.visible);
-    assert_eq!(length(minor), 0.0);
+    assert_eq!(length(minor), 0.0, "hidden, so not drawn");
     assert!(description(&straight, "arm").contains("collapsed to a segment along (0.000, 1.000)"));
     assert!(description(&straight, "arm").contains("σ₁ = 2.236 and σ₂ = 0 m/rad"));
 }
@@ -349,14 +349,18 @@ fn the_motion_control_moves_the_arm_along_the_exact_path() {
     let end = scene_with(&controls, ViewOptions::default().with_motion_fraction(1.0));
     let half = scene_with(&controls, ViewOptions::default().with_motion_fraction(0.5));
 
-    // At the end of the step the tip is on the exact square; at the start, where it was.
+    // At the end of the step the tip is on the exact square, and a ghost marks where it began.
     assert_eq!(
         centre(mark(&end, "arm", "tip")),
         centre(mark(&end, "arm", "exact"))
     );
     assert_eq!(
-        centre(mark(&start, "arm", "tip")),
-        centre(mark(&start, "arm", "start-tip"))
+        centre(mark(&end, "arm", "start-tip")),
+        centre(mark(&start, "arm", "tip"))
+    );
+    assert!(
+        !mark(&start, "arm", "start-tip").visible,
+        "no ghost before the arm moves"
     );
     assert_ne!(
         centre(mark(&half, "arm", "tip")),

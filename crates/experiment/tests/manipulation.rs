@@ -69,7 +69,7 @@ fn angles(controls: &Controls) -> (f64, f64) {
 
 #[test]
 fn dragging_the_tip_puts_it_under_the_pointer() {
-    let state = Manipulation::default();
+    let state = all();
     let moved = drag_tip(&Controls::default(), &state, DVec2::new(1.234, 0.871)).unwrap();
     assert_eq!(moved.reach, Reach::Reached);
     let scene = scene_of(&moved.controls, &moved.manipulation);
@@ -99,8 +99,13 @@ fn dragging_the_tip_puts_it_under_the_pointer() {
         "{}",
         handle.label
     );
-    assert!(!handle.shown, "dragging is off by default");
-    assert!(scene_of(&moved.controls, &all()).manipulation.handles[2].shown);
+    assert!(handle.shown);
+    let without_drag = Manipulation::with_interactions(Interactions::from_list("gradient"));
+    let hidden = scene_of(&moved.controls, &without_drag);
+    assert!(
+        !hidden.manipulation.handles[2].shown,
+        "no tip handle without drag-arm"
+    );
 }
 
 #[test]
@@ -119,7 +124,7 @@ fn the_frame_maps_pointer_positions_back_to_data() {
 
 #[test]
 fn a_point_beyond_reach_holds_the_tip_on_the_circle_with_a_note() {
-    let state = Manipulation::default();
+    let state = all();
     let moved = drag_tip(&Controls::default(), &state, DVec2::new(3.0, 4.0)).unwrap();
     assert_eq!(moved.reach, Reach::BeyondOuter);
     let scene = scene_of(&moved.controls, &moved.manipulation);
@@ -224,7 +229,7 @@ fn dragging_the_elbow_turns_the_shoulder_alone() {
 
 #[test]
 fn mirroring_the_elbow_keeps_the_tip() {
-    let mirrored = mirror_elbow(&Controls::default(), &Manipulation::default()).unwrap();
+    let mirrored = mirror_elbow(&Controls::default(), &all()).unwrap();
     assert_eq!(angles(&mirrored.controls), (90.0, -90.0));
     let scene = scene_of(&mirrored.controls, &mirrored.manipulation);
     assert_eq!(scene.readout("tip"), Some("(1.000, 1.000)"));

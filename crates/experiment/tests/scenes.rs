@@ -142,9 +142,10 @@ fn every_mark_stays_inside_its_frame() {
             top + number(frame, "height").unwrap(),
         );
         assert_eq!(right - left, bottom - top, "square plot area");
+        // Hidden marks are not drawn, and are left at 0.
         for mark in plot
             .all_marks()
-            .filter(|mark| mark.class.starts_with("mark-"))
+            .filter(|mark| mark.class.starts_with("mark-") && mark.visible)
         {
             for (x_name, y_name) in [("cx", "cy"), ("x1", "y1"), ("x2", "y2"), ("x", "y")] {
                 if let (Some(x), Some(y)) = (number(mark, x_name), number(mark, y_name)) {

@@ -17,7 +17,7 @@ pub struct FiniteStep {
     pub linear: DVec2,
     /// f(q + Δq), evaluated directly, m.
     pub exact: DVec2,
-    /// ‖exact − linear‖, m.
+    /// ‖exact − linear‖, m, measured with the shoulder at 0 (see [`finite_step`]).
     pub error: f64,
 }
 
@@ -40,11 +40,22 @@ pub fn finite_step(
     let start = tip_position(arm, q);
     let linear = start + jacobian(arm, q) * angle_change;
     let exact = tip_position(arm, end);
+    // Turning the shoulder turns the start, the prediction and the end together, so the
+    // error's length does not depend on q₁. It is measured with the shoulder at 0, which
+    // makes it the same to the last bit for every q₁: a view can then reuse everything that
+    // depends only on the error (the step-error plot) while a reader drags the shoulder.
+    let error = if q.shoulder() == 0.0 {
+        exact.distance(linear)
+    } else {
+        let level = Angles::new(0.0, q.elbow())?;
+        let level_linear = tip_position(arm, level) + jacobian(arm, level) * angle_change;
+        tip_position(arm, level.moved_by(angle_change)?).distance(level_linear)
+    };
     Ok(FiniteStep {
         angle_change,
         start,
         linear,
         exact,
-        error: exact.distance(linear),
+        error,
     })
 }

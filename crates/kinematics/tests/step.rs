@@ -220,8 +220,28 @@ fn step_parts_are_what_they_claim() {
                     step.start + tip_velocity(&arm, q, rates) * dt,
                     1e-12
                 );
-                assert_close!(step.error, step.exact.distance(step.linear), 1e-15);
+                // Measured with the shoulder at 0, the error agrees with the distance at the
+                // actual q₁ to rounding.
+                assert_close!(step.error, step.exact.distance(step.linear), 1e-13);
                 assert!(step.error >= 0.0);
+            }
+        }
+    }
+}
+
+#[test]
+fn the_error_does_not_depend_on_the_shoulder_angle_to_the_last_bit() {
+    for arm in arms() {
+        for q in angle_samples().into_iter().step_by(7) {
+            for rates in rate_samples() {
+                let level = Angles::new(0.0, q.elbow()).unwrap();
+                for dt in [0.0, 1e-3, 0.2, 1.0] {
+                    assert_eq!(
+                        finite_step(&arm, q, rates, dt).unwrap().error,
+                        finite_step(&arm, level, rates, dt).unwrap().error,
+                        "{arm:?} {q:?} {rates:?} {dt}"
+                    );
+                }
             }
         }
     }

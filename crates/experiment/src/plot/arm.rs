@@ -129,10 +129,10 @@ fn scene(analysis: &Analysis) -> PlotScene {
     let linear_now = frame.to_px(motion.linear);
 
     let mut outline = SvgPath::with_points(4);
-    if ellipse.is_degenerate() {
+    if show_ellipse && ellipse.is_degenerate() {
         outline.move_to(frame.to_px(analysis.tip - major));
         outline.line_to(frame.to_px(analysis.tip + major));
-    } else {
+    } else if show_ellipse {
         // Two half arcs, end to end of the major axis: the exact ellipse in a dozen numbers
         // where a polygon needs well over a hundred, formatted on every update.
         let major_px = frame.to_px(analysis.tip + major) - start_tip;
@@ -145,7 +145,7 @@ fn scene(analysis: &Analysis) -> PlotScene {
         outline.close();
     }
     let mut exact_path = SvgPath::with_points(motion.path.len());
-    for (index, point) in motion.path.iter().enumerate() {
+    for (index, point) in motion.path.iter().enumerate().filter(|_| show_motion) {
         let point = frame.to_px(*point);
         if index == 0 {
             exact_path.move_to(point);
@@ -162,39 +162,55 @@ fn scene(analysis: &Analysis) -> PlotScene {
             .attr("cy", px(shoulder.y))
             .attr("r", px(reach * frame.scale())),
         Mark::new("ellipse", Tag::Path, "mark-ellipse")
-            .attr("d", outline.0)
-            .shown(show_ellipse),
+            .when(show_ellipse, |mark| mark.attr("d", outline.0)),
         line(
+            show_ellipse,
             "ellipse-major",
             "mark-ellipse-axis",
             start_tip,
             frame.to_px(analysis.tip + major),
-        )
-        .shown(show_ellipse),
+        ),
         line(
+            show_ellipse && !ellipse.is_degenerate(),
             "ellipse-minor",
             "mark-ellipse-axis",
             start_tip,
             frame.to_px(analysis.tip + minor),
-        )
-        .shown(show_ellipse && !ellipse.is_degenerate()),
-        line("start-upper-link", "mark-ghost", shoulder, start_elbow).shown(moved),
-        line("start-fore-link", "mark-ghost", start_elbow, start_tip).shown(moved),
-        line("path-linear", "mark-path-linear", start_tip, linear).shown(show_motion),
+        ),
+        line(
+            moved,
+            "start-upper-link",
+            "mark-ghost",
+            shoulder,
+            start_elbow,
+        ),
+        line(
+            moved,
+            "start-fore-link",
+            "mark-ghost",
+            start_elbow,
+            start_tip,
+        ),
+        line(
+            show_motion,
+            "path-linear",
+            "mark-path-linear",
+            start_tip,
+            linear,
+        ),
         Mark::new("path-exact", Tag::Path, "mark-path-exact")
-            .attr("d", exact_path.0)
-            .shown(show_motion),
-        line("upper-link", "mark-link", shoulder, elbow),
-        line("fore-link", "mark-link", elbow, tip),
-        circle("shoulder-joint", "mark-joint", shoulder, 5.0),
-        circle("elbow-joint", "mark-joint", elbow, 4.0),
-        circle("start-tip", "mark-start", start_tip, 3.0).shown(moved),
+            .when(show_motion, |mark| mark.attr("d", exact_path.0)),
+        line(true, "upper-link", "mark-link", shoulder, elbow),
+        line(true, "fore-link", "mark-link", elbow, tip),
+        circle(true, "shoulder-joint", "mark-joint", shoulder, 5.0),
+        circle(true, "elbow-joint", "mark-joint", elbow, 4.0),
+        circle(moved, "start-tip", "mark-start", start_tip, 3.0),
         // The tip dot is drawn first and larger than the exact square, so a
         // rim of it shows even when the step has not moved the tip.
-        circle("tip", "mark-tip", tip, 6.0),
+        circle(true, "tip", "mark-tip", tip, 6.0),
         square("exact", "mark-exact", exact, EXACT_HALF),
         square("linear", "mark-linear", linear, LINEAR_HALF),
-        circle("linear-now", "mark-linear-now", linear_now, 3.5).shown(moved),
+        circle(moved, "linear-now", "mark-linear-now", linear_now, 3.5),
     ]);
     marks.extend(manipulation::arm_marks(analysis, &frame));
 
@@ -262,19 +278,21 @@ fn scene(analysis: &Analysis) -> PlotScene {
     }
 }
 
-fn line(key: &'static str, class: &'static str, from: DVec2, to: DVec2) -> Mark {
-    Mark::new(key, Tag::Line, class)
-        .attr("x1", px(from.x))
-        .attr("y1", px(from.y))
-        .attr("x2", px(to.x))
-        .attr("y2", px(to.y))
+fn line(shown: bool, key: &'static str, class: &'static str, from: DVec2, to: DVec2) -> Mark {
+    Mark::new(key, Tag::Line, class).when(shown, |mark| {
+        mark.attr("x1", px(from.x))
+            .attr("y1", px(from.y))
+            .attr("x2", px(to.x))
+            .attr("y2", px(to.y))
+    })
 }
 
-fn circle(key: &'static str, class: &'static str, centre: DVec2, radius: f64) -> Mark {
-    Mark::new(key, Tag::Circle, class)
-        .attr("cx", px(centre.x))
-        .attr("cy", px(centre.y))
-        .attr("r", px(radius))
+fn circle(shown: bool, key: &'static str, class: &'static str, centre: DVec2, radius: f64) -> Mark {
+    Mark::new(key, Tag::Circle, class).when(shown, |mark| {
+        mark.attr("cx", px(centre.x))
+            .attr("cy", px(centre.y))
+            .attr("r", px(radius))
+    })
 }
 
 fn square(key: &'static str, class: &'static str, centre: DVec2, half: f64) -> Mark {

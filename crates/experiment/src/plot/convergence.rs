@@ -4,6 +4,8 @@
 //! line, halving Δt quarters the error; where it bends away, the linear model
 //! has stopped being local.
 
+use std::cell::RefCell;
+
 use kinematics::DVec2;
 use kinematics::format::fixed;
 use kinematics::{ErrorSample, LocalSlope};
@@ -11,7 +13,7 @@ use kinematics::{ErrorSample, LocalSlope};
 use super::log_axes::{LogFrame, log10_or, power_of_ten, scientific};
 use super::path::{PathSink, SvgPath};
 use super::{LegendEntry, Mark, PlotScene, PlotSpec, Swatch, Tag, px};
-use crate::analysis::Analysis;
+use crate::analysis::{Analysis, Convergence};
 use crate::controls::ControlId;
 use crate::readouts::slope_text;
 
@@ -48,6 +50,30 @@ const X_LOW: i32 = -3;
 const X_HIGH: i32 = 0;
 
 fn scene(analysis: &Analysis) -> PlotScene {
+    // The plot is a function of these three alone, none of which moves with q₁: a drag of the
+    // shoulder gets the last scene back instead of a new one.
+    type Key = (Convergence, f64, f64);
+    thread_local! {
+        static LAST: RefCell<Option<(Key, PlotScene)>> = const { RefCell::new(None) };
+    }
+    let key = (
+        analysis.convergence,
+        analysis.controls.get(ControlId::Duration),
+        analysis.step.error,
+    );
+    if let Some(scene) = LAST.with_borrow(|last| {
+        last.as_ref()
+            .filter(|(seen, _)| *seen == key)
+            .map(|(_, scene)| scene.clone())
+    }) {
+        return scene;
+    }
+    let scene = draw(analysis);
+    LAST.set(Some((key, scene.clone())));
+    scene
+}
+
+fn draw(analysis: &Analysis) -> PlotScene {
     let convergence = &analysis.convergence;
     let floor = convergence.floor;
     let samples = &convergence.samples;

@@ -49,7 +49,7 @@ pub(crate) fn arm_marks(analysis: &Analysis, frame: &Frame) -> Vec<Mark> {
     let gradient = manipulation.gradient.position_gradient;
 
     let mut cross = super::path::SvgPath::default();
-    {
+    if gradient_on {
         use super::path::PathSink;
         cross.move_to(target - DVec2::new(TARGET_HALF, 0.0));
         cross.line_to(target + DVec2::new(TARGET_HALF, 0.0));
@@ -57,19 +57,21 @@ pub(crate) fn arm_marks(analysis: &Analysis, frame: &Frame) -> Vec<Mark> {
         cross.line_to(target + DVec2::new(0.0, TARGET_HALF));
     }
     let mut marks = vec![
-        Mark::new("reach-inner", Tag::Circle, "mark-reach")
-            .attr("cx", px(shoulder.x))
-            .attr("cy", px(shoulder.y))
-            .attr("r", px(manipulation.inner_reach * frame.scale()))
-            .shown(manipulation.inner_reach > 0.0),
-        Mark::new("target", Tag::Circle, "mark-target")
-            .attr("cx", px(target.x))
-            .attr("cy", px(target.y))
-            .attr("r", px(TARGET_HALF * 0.75))
-            .shown(gradient_on),
+        Mark::new("reach-inner", Tag::Circle, "mark-reach").when(
+            manipulation.inner_reach > 0.0,
+            |mark| {
+                mark.attr("cx", px(shoulder.x))
+                    .attr("cy", px(shoulder.y))
+                    .attr("r", px(manipulation.inner_reach * frame.scale()))
+            },
+        ),
+        Mark::new("target", Tag::Circle, "mark-target").when(gradient_on, |mark| {
+            mark.attr("cx", px(target.x))
+                .attr("cy", px(target.y))
+                .attr("r", px(TARGET_HALF * 0.75))
+        }),
         Mark::new("target-cross", Tag::Path, "mark-target")
-            .attr("d", cross.0)
-            .shown(gradient_on),
+            .when(gradient_on, |mark| mark.attr("d", cross.0)),
     ];
     marks.extend(arrow(
         ["gradient-shaft", "gradient-head"],
@@ -113,14 +115,15 @@ pub(crate) fn velocity_underlay(analysis: &Analysis, frame: &Frame) -> Vec<Mark>
         asked_px,
         shown && is_drawn(asked),
     ));
-    marks.push(
-        Mark::new("shortfall", Tag::Line, "mark-shortfall")
-            .attr("x1", px(delivered.x))
-            .attr("y1", px(delivered.y))
-            .attr("x2", px(asked_px.x))
-            .attr("y2", px(asked_px.y))
-            .shown(shown && is_drawn(gap)),
-    );
+    marks.push(Mark::new("shortfall", Tag::Line, "mark-shortfall").when(
+        shown && is_drawn(gap),
+        |mark| {
+            mark.attr("x1", px(delivered.x))
+                .attr("y1", px(delivered.y))
+                .attr("x2", px(asked_px.x))
+                .attr("y2", px(asked_px.y))
+        },
+    ));
     marks
 }
 
@@ -201,18 +204,15 @@ fn arrow(
     let shaft_end = if shown {
         arrow_head(from, to, &mut head)
     } else {
-        head.0 = format!("{0},{1} {0},{1} {0},{1}", px(from.x), px(from.y));
         from
     };
     [
-        Mark::new(keys[0], Tag::Line, class)
-            .attr("x1", px(from.x))
-            .attr("y1", px(from.y))
-            .attr("x2", px(shaft_end.x))
-            .attr("y2", px(shaft_end.y))
-            .shown(shown),
-        Mark::new(keys[1], Tag::Polygon, class)
-            .attr("points", head.0)
-            .shown(shown),
+        Mark::new(keys[0], Tag::Line, class).when(shown, |mark| {
+            mark.attr("x1", px(from.x))
+                .attr("y1", px(from.y))
+                .attr("x2", px(shaft_end.x))
+                .attr("y2", px(shaft_end.y))
+        }),
+        Mark::new(keys[1], Tag::Polygon, class).when(shown, |mark| mark.attr("points", head.0)),
     ]
 }

@@ -51,6 +51,18 @@ impl Tag {
             Tag::Text => "text",
         }
     }
+
+    /// The geometry attributes every mark of this kind has, in order.
+    pub fn geometry(self) -> &'static [&'static str] {
+        match self {
+            Tag::Line => &["x1", "y1", "x2", "y2"],
+            Tag::Circle => &["cx", "cy", "r"],
+            Tag::Rect => &["x", "y", "width", "height"],
+            Tag::Path => &["d"],
+            Tag::Polygon => &["points"],
+            Tag::Text => &["x", "y"],
+        }
+    }
 }
 
 /// One SVG element of a plot. A plot always has the same marks in the same
@@ -96,10 +108,42 @@ impl Mark {
         self
     }
 
-    /// The mark shown or hidden.
-    pub fn shown(mut self, visible: bool) -> Mark {
-        self.visible = visible;
-        self
+    /// The mark shown, or hidden with its geometry at 0 and no text (see [`Mark::when`]).
+    pub fn shown(self, visible: bool) -> Mark {
+        if visible { self } else { self.blank() }
+    }
+
+    /// The mark drawn by `draw` when `shown`; otherwise hidden, with its tag's geometry
+    /// attributes at 0 (paths and point lists empty) and no text. Marks that are off (most of
+    /// the overlays' and interactions' marks, most of the time) then cost no formatting, keep
+    /// their attribute names, and read the same in every state. Browsers log an error for an
+    /// empty length, hence the 0.
+    pub fn when(self, shown: bool, draw: impl FnOnce(Mark) -> Mark) -> Mark {
+        if shown { draw(self) } else { self.blank() }
+    }
+
+    // Kept out of line: `when` is instantiated once per call site, this once.
+    #[inline(never)]
+    fn blank(self) -> Mark {
+        let attrs = self
+            .tag
+            .geometry()
+            .iter()
+            .map(|&name| {
+                let value = if matches!(name, "d" | "points") {
+                    ""
+                } else {
+                    "0"
+                };
+                (name, value.to_owned())
+            })
+            .collect();
+        Mark {
+            attrs,
+            text: String::new(),
+            visible: false,
+            ..self
+        }
     }
 }
 

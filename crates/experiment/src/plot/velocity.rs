@@ -167,30 +167,22 @@ fn null_space_marks(frame: &Frame, null_space: Option<(DVec2, DVec2)>) -> [Mark;
     let corner = frame.to_px(DVec2::splat(frame.half_width));
     let shown = null_space.is_some();
     [
-        Mark::new("reachable-line", Tag::Line, "mark-reachable")
-            .attr("x1", px(from.x))
-            .attr("y1", px(from.y))
-            .attr("x2", px(to.x))
-            .attr("y2", px(to.y))
-            .shown(shown),
-        Mark::new("null-space-label", Tag::Text, "plot-note plot-note-end")
-            .attr("x", px(corner.x - 6.0))
-            .attr("y", px(corner.y + 16.0))
-            .with_text(if shown {
-                format!("Null space: q̇ ∝ {} rad/s", pair(null_rates, 3))
-            } else {
-                String::new()
-            })
-            .shown(shown),
-        Mark::new("null-space-note", Tag::Text, "plot-note plot-note-end")
-            .attr("x", px(corner.x - 6.0))
-            .attr("y", px(corner.y + 30.0))
-            .with_text(if shown {
-                "gives zero tip velocity".to_owned()
-            } else {
-                String::new()
-            })
-            .shown(shown),
+        Mark::new("reachable-line", Tag::Line, "mark-reachable").when(shown, |mark| {
+            mark.attr("x1", px(from.x))
+                .attr("y1", px(from.y))
+                .attr("x2", px(to.x))
+                .attr("y2", px(to.y))
+        }),
+        Mark::new("null-space-label", Tag::Text, "plot-note plot-note-end").when(shown, |mark| {
+            mark.attr("x", px(corner.x - 6.0))
+                .attr("y", px(corner.y + 16.0))
+                .with_text(format!("Null space: q̇ ∝ {} rad/s", pair(null_rates, 3)))
+        }),
+        Mark::new("null-space-note", Tag::Text, "plot-note plot-note-end").when(shown, |mark| {
+            mark.attr("x", px(corner.x - 6.0))
+                .attr("y", px(corner.y + 30.0))
+                .with_text("gives zero tip velocity".to_owned())
+        }),
     ]
 }
 
@@ -211,18 +203,13 @@ fn arrow(frame: &Frame, keys: [&'static str; 2], class: &'static str, vector: DV
     } else {
         from
     };
-    if !visible {
-        head.0 = format!("{0},{1} {0},{1} {0},{1}", px(from.x), px(from.y));
-    }
     [
-        Mark::new(keys[0], Tag::Line, class)
-            .attr("x1", px(from.x))
-            .attr("y1", px(from.y))
-            .attr("x2", px(shaft_end.x))
-            .attr("y2", px(shaft_end.y))
-            .shown(visible),
-        Mark::new(keys[1], Tag::Polygon, class)
-            .attr("points", head.0)
-            .shown(visible),
+        Mark::new(keys[0], Tag::Line, class).when(visible, |mark| {
+            mark.attr("x1", px(from.x))
+                .attr("y1", px(from.y))
+                .attr("x2", px(shaft_end.x))
+                .attr("y2", px(shaft_end.y))
+        }),
+        Mark::new(keys[1], Tag::Polygon, class).when(visible, |mark| mark.attr("points", head.0)),
     ]
 }
