@@ -775,8 +775,9 @@ class BaselineArm extends HTMLElement {
       marks.forEach((m, index) => {
         const element = this.marks[p][index];
         const last = (cache[index] ??= { values: [], text: '', visible: undefined });
+        // An attribute never written counts as empty, as in the widget.
         m.attrs.forEach(([name, value], a) => {
-          if (last.values[a] !== value) {
+          if ((last.values[a] ?? '') !== value) {
             element.setAttribute(name, value);
             last.values[a] = value;
           }
