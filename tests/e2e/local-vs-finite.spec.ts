@@ -271,9 +271,12 @@ test.describe('motion over the step', () => {
     const linearNow = await centre(plotMark(page, 'arm', 'linear-now'));
     // The exact tip has fallen behind and to the left of the linear prediction.
     expect(half[0]).toBeLessThan(linearNow[0]);
+    // The path samples the step evenly, an odd number of points: its middle one is half way.
     const arc = await pathPoints(plotMark(page, 'arm', 'path-exact'));
-    expect(arc[16][0]).toBeCloseTo(half[0], 1);
-    expect(arc[16][1]).toBeCloseTo(half[1], 1);
+    expect(arc.length % 2).toBe(1);
+    const middle = arc[(arc.length - 1) / 2];
+    expect(middle[0]).toBeCloseTo(half[0], 1);
+    expect(middle[1]).toBeCloseTo(half[1], 1);
     await expectDrawn(plotMark(page, 'arm', 'start-fore-link'));
     await expect(host(page).locator('#description-arm')).toContainText(
       'The arm is drawn 0.10 s into the step',
