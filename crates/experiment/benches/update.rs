@@ -46,6 +46,19 @@ fn main() {
     }
     let view_median = median(&mut view_ns);
     let analyse_median = median(&mut analyse_ns);
+    // The same for the elbow: a shoulder drag reuses the step-error plot, which does not depend
+    // on q₁; an elbow drag recomputes everything, so it is reported beside the budget figure.
+    let elbow_states: Vec<Controls> = (0..=360)
+        .map(|degree| {
+            Controls::default()
+                .with(ControlId::ElbowAngle, f64::from(degree) - 180.0)
+                .0
+        })
+        .collect();
+    let mut elbow_ns: Vec<f64> = (0..BATCHES)
+        .map(|_| batch(&elbow_states, run_view))
+        .collect();
+    let elbow_median = median(&mut elbow_ns);
     println!(
         "experiment::view, one update: median {view_median:.0} ns \
          ({BATCHES} batches of {BATCH}, q1 swept over -180..=180)"
@@ -54,6 +67,10 @@ fn main() {
         "experiment::analyse only:     median {analyse_median:.0} ns \
          (view / analyse = {:.1}x)",
         view_median / analyse_median
+    );
+    println!(
+        "experiment::view, q2 swept instead: median {elbow_median:.0} ns \
+         (nothing to reuse from one state to the next)"
     );
     let mut line = format!("bench-native view_ns={view_median:.1} analyse_ns={analyse_median:.1}");
     if let (Some(view_cpu), Some(analyse_cpu)) = (
