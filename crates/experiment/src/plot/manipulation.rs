@@ -11,7 +11,7 @@ use kinematics::DVec2;
 use kinematics::format::pair;
 
 use super::axes::Frame;
-use super::path::{PointList, arrow_head};
+use super::path::arrow_marks;
 use super::{Mark, SIZE, Tag, px};
 use crate::analysis::Analysis;
 use crate::manipulation::Interaction;
@@ -73,7 +73,7 @@ pub(crate) fn arm_marks(analysis: &Analysis, frame: &Frame) -> Vec<Mark> {
         Mark::new("target-cross", Tag::Path, "mark-target")
             .when(gradient_on, |mark| mark.attr("d", cross.0)),
     ];
-    marks.extend(arrow(
+    marks.extend(arrow_marks(
         ["gradient-shaft", "gradient-head"],
         "mark-gradient",
         tip,
@@ -108,7 +108,7 @@ pub(crate) fn velocity_underlay(analysis: &Analysis, frame: &Frame) -> Vec<Mark>
     let asked_px = frame.to_px(asked);
     let gap = asked - analysis.velocity;
     let mut marks = Vec::new();
-    marks.extend(arrow(
+    marks.extend(arrow_marks(
         ["request-shaft", "request-head"],
         "mark-request",
         origin,
@@ -190,29 +190,4 @@ pub(crate) fn velocity_description(analysis: &Analysis) -> String {
 /// A vector is drawn unless both components read as 0.000.
 fn is_drawn(vector: DVec2) -> bool {
     vector.x.abs() >= 5e-4 || vector.y.abs() >= 5e-4
-}
-
-/// A shaft and a head from `from` to `to` (user units), both hidden when not `shown`.
-fn arrow(
-    keys: [&'static str; 2],
-    class: &'static str,
-    from: DVec2,
-    to: DVec2,
-    shown: bool,
-) -> [Mark; 2] {
-    let mut head = PointList::default();
-    let shaft_end = if shown {
-        arrow_head(from, to, &mut head)
-    } else {
-        from
-    };
-    [
-        Mark::new(keys[0], Tag::Line, class).when(shown, |mark| {
-            mark.attr("x1", px(from.x))
-                .attr("y1", px(from.y))
-                .attr("x2", px(shaft_end.x))
-                .attr("y2", px(shaft_end.y))
-        }),
-        Mark::new(keys[1], Tag::Polygon, class).when(shown, |mark| mark.attr("points", head.0)),
-    ]
 }

@@ -4,6 +4,8 @@
 use kinematics::DVec2;
 use kinematics::format::write_fixed;
 
+use super::{Mark, Tag, px};
+
 /// Receives outlines point by point, in SVG user units.
 pub trait PathSink {
     /// Starts a new outline at `point`.
@@ -108,4 +110,29 @@ pub fn arrow_head(from: DVec2, to: DVec2, sink: &mut impl PathSink) -> DVec2 {
     sink.line_to(base - across);
     sink.close();
     base
+}
+
+/// A shaft and a head from `from` to `to` (user units), both hidden when not `shown`.
+pub(crate) fn arrow_marks(
+    keys: [&'static str; 2],
+    class: &'static str,
+    from: DVec2,
+    to: DVec2,
+    shown: bool,
+) -> [Mark; 2] {
+    let mut head = PointList::default();
+    let shaft_end = if shown {
+        arrow_head(from, to, &mut head)
+    } else {
+        from
+    };
+    [
+        Mark::new(keys[0], Tag::Line, class).when(shown, |mark| {
+            mark.attr("x1", px(from.x))
+                .attr("y1", px(from.y))
+                .attr("x2", px(shaft_end.x))
+                .attr("y2", px(shaft_end.y))
+        }),
+        Mark::new(keys[1], Tag::Polygon, class).when(shown, |mark| mark.attr("points", head.0)),
+    ]
 }

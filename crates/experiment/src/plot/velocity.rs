@@ -8,7 +8,7 @@ use kinematics::{DVec2, Singularity};
 
 use super::axes::Frame;
 use super::manipulation;
-use super::path::{PointList, arrow_head};
+use super::path::arrow_marks;
 use super::{LegendEntry, Mark, PlotScene, PlotSpec, Swatch, Tag, point_row, px};
 use crate::analysis::Analysis;
 use crate::options::Overlay;
@@ -195,21 +195,5 @@ fn is_drawn(vector: DVec2) -> bool {
 /// solid head, both hidden for a zero vector.
 fn arrow(frame: &Frame, keys: [&'static str; 2], class: &'static str, vector: DVec2) -> [Mark; 2] {
     let from = frame.to_px(DVec2::ZERO);
-    let to = frame.to_px(vector);
-    let visible = is_drawn(vector);
-    let mut head = PointList::default();
-    let shaft_end = if visible {
-        arrow_head(from, to, &mut head)
-    } else {
-        from
-    };
-    [
-        Mark::new(keys[0], Tag::Line, class).when(visible, |mark| {
-            mark.attr("x1", px(from.x))
-                .attr("y1", px(from.y))
-                .attr("x2", px(shaft_end.x))
-                .attr("y2", px(shaft_end.y))
-        }),
-        Mark::new(keys[1], Tag::Polygon, class).when(visible, |mark| mark.attr("points", head.0)),
-    ]
+    arrow_marks(keys, class, from, frame.to_px(vector), is_drawn(vector))
 }
