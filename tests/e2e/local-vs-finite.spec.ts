@@ -315,35 +315,41 @@ test.describe('motion over the step', () => {
   });
 
   test('Play sweeps the arm to the exact step and stops there', async ({ page }) => {
+    // The sweep runs on animation frames and their timestamps. A fake clock advances them
+    // only when the test says so, so a loaded machine cannot skip a step of the sweep.
+    await page.clock.install();
     await openWidget(page, '/embed.html');
     const tip = plotMark(page, 'arm', 'tip');
     const start = await centre(tip);
     await expect(playButton(page)).toBeEnabled();
     await playButton(page).click();
     await expect(playButton(page)).toHaveText('Pause');
-    await expect.poll(async () => (await centre(tip))[1]).toBeLessThan(start[1] - 1);
+    await page.clock.runFor(1_000);
+    const halfway = await centre(tip);
+    expect(halfway[1]).toBeLessThan(start[1] - 1);
+    await expect(playButton(page)).toHaveText('Pause');
     // The sweep takes two seconds and ends on the exact square, then stops.
-    await expect(playButton(page)).toHaveText('Play', { timeout: 5_000 });
+    await page.clock.runFor(1_200);
+    await expect(playButton(page)).toHaveText('Play');
     const exact = await centre(plotMark(page, 'arm', 'exact'));
     expect(await centre(tip)).toEqual(exact);
     await expect(scrub(page)).toHaveAttribute('aria-valuetext', '0.20 seconds of 0.20 seconds');
-    await page.waitForTimeout(300);
+    await page.clock.runFor(300);
     expect(await centre(tip)).toEqual(exact);
 
-    // Play again from the end starts over; Pause stops where it is. Pause as
-    // soon as the arm is seen moving again, not after a fixed wait, so a slow
-    // machine cannot let the two-second sweep finish first.
+    // Play again from the end starts over; Pause stops where it is.
     await playButton(page).click();
     await expect(playButton(page)).toHaveText('Pause');
-    await expect.poll(async () => (await centre(tip))[1]).toBeGreaterThan(exact[1] + 1);
+    await page.clock.runFor(500);
+    const moving = await centre(tip);
+    expect(moving[1]).toBeGreaterThan(exact[1] + 1);
     await playButton(page).press('Space');
     await expect(playButton(page)).toHaveText('Play');
-    // A frame already requested when Pause was pressed may still land; read the
-    // position once the arm has settled.
-    await page.waitForTimeout(150);
+    // Let the render already asked for land, then check that nothing moves any more.
+    await page.clock.runFor(50);
     const paused = await centre(tip);
     expect(paused).not.toEqual(exact);
-    await page.waitForTimeout(300);
+    await page.clock.runFor(1_000);
     expect(await centre(tip)).toEqual(paused);
     await expectCleanNumbers(page);
   });
