@@ -1155,30 +1155,20 @@ fn overlay_and_interaction_lists_turn_on_exactly_what_they_name() {
     let interaction_keys: Vec<&str> = Interaction::ALL.map(Interaction::key).to_vec();
     let mut rng = Rng::new(0x5eed_0010);
     for case in 0..10_000 {
-        let list = random_list(&mut rng, &overlay_keys);
-        let words = list_words(&list);
-        let overlays = Overlays::from_list(&list);
-        for overlay in Overlay::ALL {
-            let named = words.contains(&"all") || words.contains(&overlay.key());
-            assert_eq!(
-                overlays.contains(overlay),
-                named,
-                "case {case}: {list:?}, {}",
-                overlay.key()
-            );
-        }
-        let list = random_list(&mut rng, &interaction_keys);
-        let words = list_words(&list);
-        let interactions = Interactions::from_list(&list);
-        for interaction in Interaction::ALL {
-            let named = words.contains(&"all") || words.contains(&interaction.key());
-            assert_eq!(
-                interactions.contains(interaction),
-                named,
-                "case {case}: {list:?}, {}",
-                interaction.key()
-            );
-        }
+        check_list(
+            &mut rng,
+            case,
+            &Overlay::ALL,
+            Overlay::key,
+            |list, overlay| Overlays::from_list(list).contains(overlay),
+        );
+        check_list(
+            &mut rng,
+            case,
+            &Interaction::ALL,
+            Interaction::key,
+            |list, interaction| Interactions::from_list(list).contains(interaction),
+        );
     }
     assert_eq!(Overlays::from_list("none"), Overlays::NONE);
     assert_eq!(Overlays::from_list(&overlay_keys.join(",")), Overlays::ALL);
@@ -1187,6 +1177,29 @@ fn overlay_and_interaction_lists_turn_on_exactly_what_they_name() {
         Interactions::from_list(&interaction_keys.join(" ")),
         Interactions::ALL
     );
+}
+
+/// One random list of the names of `items`: each item must be on exactly when the list names
+/// it or says `all`.
+fn check_list<T: Copy>(
+    rng: &mut Rng,
+    case: usize,
+    items: &[T],
+    key: fn(T) -> &'static str,
+    on: impl Fn(&str, T) -> bool,
+) {
+    let keys: Vec<&str> = items.iter().map(|&item| key(item)).collect();
+    let list = random_list(rng, &keys);
+    let words = list_words(&list);
+    for &item in items {
+        let named = words.contains(&"all") || words.contains(&key(item));
+        assert_eq!(
+            on(&list, item),
+            named,
+            "case {case}: {list:?}, {}",
+            key(item)
+        );
+    }
 }
 
 fn assert_manipulation_in_range(state: &experiment::Manipulation, context: &str) {
