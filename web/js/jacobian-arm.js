@@ -56,7 +56,9 @@ const STATE_ATTRIBUTES = [
   'preset', 'q1', 'q2', 'rate1', 'rate2', 'dt', 'l1', 'l2', 'damping', 'tx', 'ty', 'vx', 'vy',
 ];
 
-let compiled;
+// Started as soon as this script runs, while the page is still being parsed,
+// rather than when the first element connects.
+let compiled = compileModule();
 let instances = 0;
 
 /** @returns {Promise<object>} initialised bindings of a new instance */
@@ -91,7 +93,7 @@ class JacobianArm extends HTMLElement {
         this.widget = new glue.Widget(this, root, siteUrl);
         if (this.pendingState) this.widget.setState(this.pendingState);
         this.pendingState = undefined;
-        lessonPageReady ??= glue.wireLessonPage();
+        lessonPageReady ??= wireWhenParsed(glue);
       },
       (error) => {
         this.starting = false;
@@ -126,5 +128,18 @@ class JacobianArm extends HTMLElement {
 
 /** Set once the lesson page's buttons and answer boxes are wired. */
 let lessonPageReady;
+
+/**
+ * Wires the lesson page once the whole document is parsed: an `async` script
+ * can start the first widget before the lesson's later buttons exist.
+ * @param {object} glue
+ * @returns {Promise<void>}
+ */
+function wireWhenParsed(glue) {
+  if (document.readyState !== 'loading') return Promise.resolve(glue.wireLessonPage());
+  return new Promise((resolve) => {
+    document.addEventListener('DOMContentLoaded', () => resolve(glue.wireLessonPage()), { once: true });
+  });
+}
 
 customElements.define('jacobian-arm', JacobianArm);

@@ -6,11 +6,15 @@
 //! sentence comes from the `experiment` crate. Input is coalesced to at most
 //! one update per animation frame.
 
+#[cfg(target_arch = "wasm32")]
+mod allocator;
 mod build;
 mod dom;
 mod embed;
 mod lesson;
 mod manipulate;
+#[cfg(target_arch = "wasm32")]
+mod math;
 mod motion;
 mod share;
 
@@ -25,6 +29,10 @@ use wasm_bindgen::prelude::*;
 use web_sys::{Element, HtmlElement, HtmlInputElement, ShadowRoot};
 
 use crate::build::{Elements, Parts, build};
+
+#[cfg(target_arch = "wasm32")]
+#[global_allocator]
+static ALLOCATOR: allocator::PowerOfTwoBlocks = allocator::PowerOfTwoBlocks::new();
 use crate::dom::{Listener, document, html};
 
 pub use lesson::wire_lesson_page;

@@ -69,3 +69,63 @@ fn an_input_event_on_a_slider_updates_the_readouts() {
     assert_eq!(text(&root, "span[data-readout=rank]"), "1 of 2");
     assert_eq!(text(&root, "span[data-readout=determinant]"), "0.000");
 }
+
+/// The module's allocator (power-of-two free lists) keeps every block's bytes
+/// apart and intact through growth, shrinking and reuse, at any alignment.
+#[wasm_bindgen_test]
+fn allocator_keeps_blocks_intact_through_reuse_and_growth() {
+    let mut kept: Vec<Vec<u8>> = Vec::new();
+    for round in 0..200usize {
+        let size = (round * 37) % 5000 + 1;
+        let mut block = vec![(round % 251) as u8; size];
+        // Grow past several size classes and a page, one byte at a time at first.
+        for _ in 0..(round % 7) * 300 {
+            block.push((round % 251) as u8);
+        }
+        if round % 3 == 0 {
+            block.shrink_to_fit();
+        }
+        kept.push(block);
+        // Free every other block now and then, so later ones reuse their space.
+        if round % 10 == 9 {
+            let mut index = 0;
+            kept.retain(|_| {
+                index += 1;
+                index % 2 == 0
+            });
+        }
+    }
+    for block in &kept {
+        let first = block[0];
+        assert!(
+            block.iter().all(|&byte| byte == first),
+            "a block was overwritten"
+        );
+    }
+    let big = vec![7u64; 300_000];
+    assert!(big.iter().all(|&value| value == 7));
+    #[repr(align(4096))]
+    struct PageAligned([u8; 64]);
+    let aligned = Box::new(PageAligned([1; 64]));
+    assert_eq!(std::ptr::from_ref(&*aligned) as usize % 4096, 0);
+    assert_eq!(aligned.0[63], 1);
+}
+
+/// Trigonometry in the module comes from the browser's `Math`, and gives the
+/// correctly rounded values libm gives.
+#[wasm_bindgen_test]
+fn transcendental_functions_match_known_values() {
+    assert_eq!(std::hint::black_box(0.0f64).sin(), 0.0);
+    assert!((std::hint::black_box(std::f64::consts::FRAC_PI_6).sin() - 0.5).abs() < 1e-15);
+    assert!((std::hint::black_box(std::f64::consts::FRAC_PI_3).cos() - 0.5).abs() < 1e-15);
+    assert_eq!(
+        std::hint::black_box(1.0f64).atan2(1.0),
+        std::f64::consts::FRAC_PI_4
+    );
+    assert_eq!(std::hint::black_box(-1.0f64).acos(), std::f64::consts::PI);
+    assert_eq!(std::hint::black_box(1000.0f64).log10(), 3.0);
+    assert_eq!(std::hint::black_box(3.0f64).hypot(4.0), 5.0);
+    assert_eq!(std::hint::black_box(10.0f64).powf(-3.0), 0.001);
+    // A huge argument needs the careful reduction libm would have carried.
+    assert!((std::hint::black_box(1e22f64).sin() - (-0.852_200_849_767_188_8)).abs() < 1e-15);
+}
