@@ -44,7 +44,7 @@ pub struct ControlSpec {
 }
 
 /// All controls, in the order they are shown.
-pub const CONTROLS: [ControlSpec; 5] = [
+pub static CONTROLS: [ControlSpec; 5] = [
     ControlSpec {
         id: ControlId::ShoulderAngle,
         key: "q1",

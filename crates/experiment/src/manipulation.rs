@@ -130,7 +130,7 @@ pub struct SettingSpec {
 }
 
 /// The settings, in the order they are shown.
-pub const SETTINGS: [SettingSpec; 3] = [
+pub static SETTINGS: [SettingSpec; 3] = [
     SettingSpec {
         id: SettingId::UpperLength,
         key: "l1",

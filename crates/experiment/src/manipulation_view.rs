@@ -55,7 +55,7 @@ pub(crate) fn analyse_manipulation(
 }
 
 /// The readouts of every interaction's panel, in this order.
-pub const MANIPULATION_READOUTS: [(&str, Interaction); 15] = [
+pub static MANIPULATION_READOUTS: [(&str, Interaction); 15] = [
     ("elbow-bend", Interaction::DragArm),
     ("request", Interaction::RequestVelocity),
     ("rates-exact", Interaction::RequestVelocity),
@@ -75,7 +75,7 @@ pub const MANIPULATION_READOUTS: [(&str, Interaction); 15] = [
 
 /// The handles a reader drags: a key, the plot it sits over, and the
 /// interaction that shows it.
-pub const HANDLES: [(&str, &str, Interaction); 4] = [
+pub static HANDLES: [(&str, &str, Interaction); 4] = [
     ("target", "arm", Interaction::Gradient),
     ("elbow", "arm", Interaction::DragArm),
     ("tip", "arm", Interaction::DragArm),

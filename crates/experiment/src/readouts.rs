@@ -21,7 +21,7 @@ pub struct Readout {
 }
 
 /// The keys of [`readouts`], in order.
-pub const READOUT_KEYS: [&str; 14] = [
+pub static READOUT_KEYS: [&str; 14] = [
     "tip",
     "shoulder",
     "elbow",

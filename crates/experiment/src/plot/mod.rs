@@ -212,7 +212,7 @@ pub struct PlotSpec {
 }
 
 /// Every plot, in display order.
-pub const PLOTS: [PlotSpec; 3] = [arm::SPEC, velocity::SPEC, convergence::SPEC];
+pub static PLOTS: [PlotSpec; 3] = [arm::SPEC, velocity::SPEC, convergence::SPEC];
 
 /// A table row for a point or vector: its name, then x and y to three decimals.
 pub(crate) fn point_row(label: &str, point: kinematics::DVec2) -> Vec<String> {
