@@ -62,6 +62,12 @@ pub(crate) fn build(options: BuildOptions) -> Result<PathBuf> {
         dist.join("jacobian-arm-standalone.html").display()
     );
 
+    if options.release {
+        header("minifying the stylesheets and scripts");
+        minify_stylesheets(&dist)?;
+        minify_scripts(&dist)?;
+    }
+
     header("sizes (raw / gzip -9)");
     print_sizes(&dist)?;
     Ok(dist)
@@ -169,6 +175,107 @@ fn optimise(rustc_output: &Path, module: &Path) -> Result<()> {
         "wasm-opt rejected the module; run `cargo xtask build --debug` to skip it, and report \
          the feature it names (see `node_modules/.bin/wasm-opt --help`)",
     )
+}
+
+/// Minifies every stylesheet in `dist/css/` in place with [`minify_css`].
+fn minify_stylesheets(dist: &Path) -> Result<()> {
+    for path in walk(&dist.join("css"))? {
+        if path.extension().is_some_and(|extension| extension == "css") {
+            let text = std::fs::read_to_string(&path)
+                .or_fail(|| format!("reading {}", path.display()), "rerun the build")?;
+            std::fs::write(&path, minify_css(&text))
+                .or_fail(|| format!("writing {}", path.display()), "rerun the build")?;
+        }
+    }
+    Ok(())
+}
+
+/// A stylesheet without its comments and without the whitespace that carries no meaning:
+/// runs of whitespace become one space, and none is kept next to `{`, `}` or `;`. Quoted
+/// strings are copied as they are. The comments stay in `web/css/`, where they are read.
+pub(crate) fn minify_css(css: &str) -> String {
+    let mut out = String::with_capacity(css.len());
+    let mut chars = css.chars().peekable();
+    let mut pending_space = false;
+    while let Some(c) = chars.next() {
+        match c {
+            '/' if chars.peek() == Some(&'*') => {
+                chars.next();
+                let mut previous = ' ';
+                for c in chars.by_ref() {
+                    if previous == '*' && c == '/' {
+                        break;
+                    }
+                    previous = c;
+                }
+                pending_space = true;
+            }
+            c if c.is_whitespace() => pending_space = true,
+            '{' | '}' | ';' => {
+                while out.ends_with(' ') {
+                    out.pop();
+                }
+                out.push(c);
+                pending_space = false;
+            }
+            quote @ ('"' | '\'') => {
+                push_pending_space(&mut out, &mut pending_space);
+                out.push(quote);
+                let mut escaped = false;
+                for c in chars.by_ref() {
+                    out.push(c);
+                    if c == quote && !escaped {
+                        break;
+                    }
+                    escaped = c == '\\' && !escaped;
+                }
+            }
+            c => {
+                push_pending_space(&mut out, &mut pending_space);
+                out.push(c);
+            }
+        }
+    }
+    out.push('\n');
+    out
+}
+
+fn push_pending_space(out: &mut String, pending_space: &mut bool) {
+    if *pending_space && !out.is_empty() && !out.ends_with(['{', '}', ';']) {
+        out.push(' ');
+    }
+    *pending_space = false;
+}
+
+/// Minifies the served scripts in place with npm's terser: the glue and the element's
+/// bootstrap, after the standalone page has been made from the readable ones (it needs the
+/// bootstrap's markers). Property names are left alone, so the module's imports still match.
+/// Without terser the build goes on with readable scripts, as it does without wasm-opt.
+fn minify_scripts(dist: &Path) -> Result<()> {
+    let terser = repo_root().join("node_modules/.bin/terser");
+    if !terser.is_file() {
+        println!(
+            "    skipping minification: {} not found (run `npm ci`)",
+            terser.display()
+        );
+        return Ok(());
+    }
+    for script in [
+        format!("pkg/{OUT_NAME}.js"),
+        "js/jacobian-arm.js".to_owned(),
+    ] {
+        let path = dist.join(&script);
+        util::run(
+            Command::new(&terser)
+                .arg(&path)
+                .args(["--module", "--compress", "--mangle", "--output"])
+                .arg(&path),
+            &format!(
+                "terser could not minify dist/{script}; run `npm ci` to restore the pinned terser"
+            ),
+        )?;
+    }
+    Ok(())
 }
 
 /// The features listed as used (`+`) in a module's `target_features` custom section.
@@ -390,6 +497,18 @@ mod tests {
         module.push(body.len() as u8);
         module.extend(body);
         module
+    }
+
+    #[test]
+    fn minified_css_keeps_selectors_values_and_strings() {
+        let css = "/* The host. */\n:host {\n  --ja-font: system-ui, \"Segoe  UI\";\n}\n\
+                   @media (scripting: enabled) {\n  a > b:hover ,c { margin: calc(1px + 2px) 0; }\n}\n\
+                   .x::after { content: \"/* not a comment */\"; }\n";
+        assert_eq!(
+            minify_css(css),
+            ":host{--ja-font: system-ui, \"Segoe  UI\";}@media (scripting: enabled){a > b:hover ,c{\
+             margin: calc(1px + 2px) 0;}}.x::after{content: \"/* not a comment */\";}\n"
+        );
     }
 
     #[test]
