@@ -37,7 +37,8 @@ const LIMIT: f64 = 1e15;
 /// assert_eq!(fixed(-1.0, 0), "-1");
 /// ```
 pub fn fixed(value: f64, decimals: u8) -> String {
-    let mut out = String::new();
+    // Room for any number this prints, so the one allocation is the only one.
+    let mut out = String::with_capacity(24);
     write_fixed(&mut out, value, decimals);
     out
 }
@@ -129,7 +130,7 @@ fn split_last_digit(number: u64) -> (u64, u8) {
 /// assert_eq!(pair(glam::DVec2::new(-0.5, 0.5), 3), "(-0.500, 0.500)");
 /// ```
 pub fn pair(value: DVec2, decimals: u8) -> String {
-    let mut out = String::new();
+    let mut out = String::with_capacity(48);
     write_pair(&mut out, value, decimals);
     out
 }

@@ -90,7 +90,8 @@ impl Mark {
             key,
             tag,
             class,
-            attrs: Vec::new(),
+            // Marks carry their tag's geometry attributes, so this is the one allocation.
+            attrs: Vec::with_capacity(tag.geometry().len()),
             text: String::new(),
             visible: true,
         }
