@@ -3,8 +3,9 @@
  * `<jacobian-arm>` element. Everything it shows is computed and formatted in
  * Rust; this file only connects the element's life cycle to the module.
  *
- * The module is fetched and compiled once per page. Each element gets its own
- * instance of it, so a fault in one experiment cannot stop another.
+ * The module comes in two builds, full and light (see `moduleFor`); each is
+ * fetched and compiled at most once per page. Each element gets its own
+ * instance, so a fault in one experiment cannot stop another.
  *
  * The block between the `standalone` markers is swapped by the build for
  * inlined module bytes and styles in jacobian-arm-standalone.html.
@@ -12,11 +13,20 @@
 // standalone: begin
 // The site this script belongs to, where the share controls' links point.
 const siteUrl = new URL('../', import.meta.url).href;
-const glueUrl = new URL('../pkg/jacobian_arm.js', import.meta.url).href;
-const wasmUrl = new URL('../pkg/jacobian_arm_bg.wasm', import.meta.url);
 
-/** @returns {Promise<WebAssembly.Module>} the module, compiled once for the page */
-async function compileModule() {
+// The two builds of the module, by file stem in pkg/: the full one, and a
+// lighter one without the interactions and the lesson page's wiring.
+const MODULES = { full: 'jacobian_arm', light: 'jacobian_arm_light' };
+
+/** @param {'full' | 'light'} name @returns {string} the address of that module's bindings */
+const glueUrl = (name) => new URL(`../pkg/${MODULES[name]}.js`, import.meta.url).href;
+
+/**
+ * @param {'full' | 'light'} name
+ * @returns {Promise<WebAssembly.Module>} that module, compiled once for the page
+ */
+async function compileModule(name) {
+  const wasmUrl = new URL(`../pkg/${MODULES[name]}_bg.wasm`, import.meta.url);
   try {
     return await WebAssembly.compileStreaming(fetch(wasmUrl));
   } catch {
@@ -27,12 +37,24 @@ async function compileModule() {
 }
 
 /**
- * The bindings for one more instance: a fresh copy of the glue module, so
- * each copy holds its own instance.
+ * The bindings for one more instance of a module: a fresh copy of its glue,
+ * so each copy holds its own instance.
+ * @param {'full' | 'light'} name
  * @param {number} index
  */
-function loadGlue(index) {
-  return import(index === 0 ? glueUrl : `${glueUrl}?instance=${index}`);
+function loadGlue(name, index) {
+  const url = glueUrl(name);
+  return import(index === 0 ? url : `${url}?instance=${index}`);
+}
+
+/**
+ * The module the page asks for by preloading its bindings, if any. The lesson
+ * page preloads the full one, so that its widgets share one download.
+ * @returns {'full' | 'light' | undefined}
+ */
+function preloadedModule() {
+  const preloads = [...document.querySelectorAll('link[rel="modulepreload"]')].map((link) => link.href);
+  return Object.keys(MODULES).find((name) => preloads.includes(glueUrl(name)));
 }
 
 /**
@@ -56,17 +78,47 @@ const STATE_ATTRIBUTES = [
   'preset', 'q1', 'q2', 'rate1', 'rate2', 'dt', 'l1', 'l2', 'damping', 'tx', 'ty', 'vx', 'vy',
 ];
 
-// Started as soon as this script runs, while the page is still being parsed,
-// rather than when the first element connects.
-let compiled = compileModule();
-let instances = 0;
+const pageModule = preloadedModule();
+/** @type {{full?: Promise<WebAssembly.Module>, light?: Promise<WebAssembly.Module>}} */
+const compiled = {};
+const instances = { full: 0, light: 0 };
 
-/** @returns {Promise<object>} initialised bindings of a new instance */
-async function instantiate() {
-  compiled ??= compileModule();
+/**
+ * Compiles a module once. The page's own module starts as soon as this script
+ * runs, while the page is still being parsed.
+ * @param {'full' | 'light'} name
+ */
+function compiledModule(name) {
+  if (!compiled[name]) {
+    compiled[name] = compileModule(name);
+    // Reported by the element that awaits it; not an unhandled rejection meanwhile.
+    compiled[name].catch(() => {});
+  }
+  return compiled[name];
+}
+if (pageModule) compiledModule(pageModule);
+
+/**
+ * The module an element needs: the light one has everything but the
+ * interactions, which an element asks for with `interactions` (read once,
+ * when it starts). A page that preloads one module gets it for every element.
+ * @param {HTMLElement} element
+ * @returns {'full' | 'light'}
+ */
+function moduleFor(element) {
+  if (pageModule === 'full') return 'full';
+  const interactions = (element.getAttribute('interactions') ?? '').trim();
+  return interactions === '' || interactions === 'none' ? 'light' : 'full';
+}
+
+/**
+ * @param {'full' | 'light'} name
+ * @returns {Promise<object>} initialised bindings of a new instance of that module
+ */
+async function instantiate(name) {
   // Awaited together, so a module that fails to compile is reported at once
   // rather than as an unhandled rejection while the bindings still load.
-  const [glue, module] = await Promise.all([loadGlue(instances++), compiled]);
+  const [glue, module] = await Promise.all([loadGlue(name, instances[name]++), compiledModule(name)]);
   await glue.default({ module_or_path: module });
   return glue;
 }
@@ -85,7 +137,7 @@ class JacobianArm extends HTMLElement {
     if (this.widget || this.starting) return;
     this.starting = true;
     root.replaceChildren(...styleShadowRoot(root), document.createElement('slot'));
-    instantiate().then(
+    instantiate(moduleFor(this)).then(
       (glue) => {
         this.starting = false;
         if (!this.isConnected || this.widget) return;
@@ -93,7 +145,8 @@ class JacobianArm extends HTMLElement {
         this.widget = new glue.Widget(this, root, siteUrl);
         if (this.pendingState) this.widget.setState(this.pendingState);
         this.pendingState = undefined;
-        lessonPageReady ??= wireWhenParsed(glue);
+        // Only the full module has the lesson page's wiring.
+        if (glue.wireLessonPage) lessonPageReady ??= wireWhenParsed(glue);
       },
       (error) => {
         this.starting = false;

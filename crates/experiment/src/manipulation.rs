@@ -64,9 +64,17 @@ impl Interactions {
     /// None: the experiment only evaluates the rates a reader sets.
     pub const NONE: Interactions = Interactions { on: [false; 4] };
 
-    /// True when `interaction` is on.
+    /// True when `interaction` is on. Always false in a build without the `interactions`
+    /// feature, so that everything behind it is left out.
     pub fn contains(self, interaction: Interaction) -> bool {
-        self.on[interaction as usize]
+        cfg!(feature = "interactions") && self.on[interaction as usize]
+    }
+
+    /// True when any interaction is on (never without the `interactions` feature).
+    pub fn any(self) -> bool {
+        Interaction::ALL
+            .into_iter()
+            .any(|interaction| self.contains(interaction))
     }
 
     /// These interactions with one switched on or off.

@@ -10,7 +10,7 @@ use kinematics::{
 use crate::analysis::Analysis;
 use crate::controls::{ControlId, Controls};
 use crate::manipulation::{
-    DESCENT_STEP, Hold, Interaction, Interactions, Manipulation, Resolved, SettingId, resolve,
+    DESCENT_STEP, Hold, Interaction, Manipulation, Resolved, SettingId, resolve,
 };
 use crate::plot::manipulation::handle_positions;
 use crate::readouts::Readout;
@@ -115,7 +115,7 @@ pub struct ManipulationScene {
 /// there are no panels or handles to show them in.
 pub fn manipulation_scene(full: &Analysis) -> ManipulationScene {
     let analysis = &full.manipulation;
-    if analysis.state.interactions == Interactions::NONE {
+    if !analysis.state.interactions.any() {
         return ManipulationScene::default();
     }
     let controls = &full.controls;

@@ -11,6 +11,7 @@ mod allocator;
 mod build;
 mod dom;
 mod embed;
+#[cfg(feature = "lesson-page")]
 mod lesson;
 mod manipulate;
 #[cfg(target_arch = "wasm32")]
@@ -35,6 +36,7 @@ use crate::build::{Elements, Parts, build};
 static ALLOCATOR: allocator::PowerOfTwoBlocks = allocator::PowerOfTwoBlocks::new();
 use crate::dom::{Listener, document, html};
 
+#[cfg(feature = "lesson-page")]
 pub use lesson::wire_lesson_page;
 
 /// How long a change must settle before the live region announces it.

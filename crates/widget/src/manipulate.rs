@@ -885,6 +885,7 @@ pub(crate) fn read_state_object(
 
 /// Copies the interactions' keys of a lesson button's query (`l1`, `tx`, …)
 /// into the state object it sets, as the text given; the widget parses them.
+#[cfg(feature = "lesson-page")]
 pub(crate) fn copy_query_keys(object: &JsValue, query: &str) {
     for (key, value) in query_pairs(query) {
         if STATE_KEYS.contains(&key.as_str()) {
@@ -896,6 +897,7 @@ pub(crate) fn copy_query_keys(object: &JsValue, query: &str) {
 
 /// Asks the widget on `host` for the tip velocity written as "vx,vy" (m/s),
 /// through its `state` property like every lesson button.
+#[cfg(feature = "lesson-page")]
 pub(crate) fn request_on_host(host: &Element, request: &str) {
     let mut parts = request.split(',');
     let object = js_sys::Object::new();

@@ -135,6 +135,23 @@ fn clippy_wasm() -> Result<()> {
         ]),
         "fix the clippy findings above; reproduce with \
          `cargo clippy -p widget --target wasm32-unknown-unknown --all-targets -- -D warnings`",
+    )?;
+    // The light module: the same crate without its features.
+    util::run(
+        util::cargo().args([
+            "clippy",
+            "-p",
+            "widget",
+            "--target",
+            WASM_TARGET,
+            "--no-default-features",
+            "--",
+            "-D",
+            "warnings",
+        ]),
+        "fix the clippy findings above, which only the light module's build has (code that \
+         only the interactions or the lesson page use); reproduce with `cargo clippy -p widget \
+         --target wasm32-unknown-unknown --no-default-features -- -D warnings`",
     )
 }
 

@@ -13,8 +13,33 @@ use crate::site;
 use crate::util::{self, Error, OrFail, Result, header, repo_root, target_dir};
 
 pub(crate) const WASM_TARGET: &str = "wasm32-unknown-unknown";
-/// File stem of the generated glue and module: `pkg/jacobian_arm.js`, `pkg/jacobian_arm_bg.wasm`.
-const OUT_NAME: &str = "jacobian_arm";
+/// File stem of the full module and its glue: `pkg/jacobian_arm.js`, `pkg/jacobian_arm_bg.wasm`.
+pub(crate) const OUT_NAME: &str = "jacobian_arm";
+
+/// One build of the widget, as the site serves it.
+struct Module {
+    /// File stem in `pkg/`.
+    out_name: &'static str,
+    /// What `cargo build` is told about the widget's features.
+    features: &'static [&'static str],
+    /// What the build prints it as.
+    title: &'static str,
+}
+
+/// The modules the site serves. `js/jacobian-arm.js` gives the light one to elements without
+/// `interactions`, unless the page preloads the full one (the lesson page does).
+const MODULES: [Module; 2] = [
+    Module {
+        out_name: OUT_NAME,
+        features: &[],
+        title: "the full module",
+    },
+    Module {
+        out_name: "jacobian_arm_light",
+        features: &["--no-default-features"],
+        title: "the light module (no interactions, no lesson-page wiring)",
+    },
+];
 
 /// How to build.
 #[derive(Debug, Clone, Copy)]
@@ -32,8 +57,11 @@ pub(crate) fn build(options: BuildOptions) -> Result<PathBuf> {
     header("checking the wasm32 target");
     ensure_wasm_target()?;
 
-    header("building wasm module");
-    let wasm = build_widget(options)?;
+    let mut built = Vec::new();
+    for module in &MODULES {
+        header(&format!("building {}", module.title));
+        built.push(build_widget(options, module)?);
+    }
 
     header("generating JavaScript bindings (wasm-bindgen)");
     // Start from an empty dist/ so files deleted from web/ do not linger in what we serve.
@@ -44,12 +72,15 @@ pub(crate) fn build(options: BuildOptions) -> Result<PathBuf> {
         )?;
     }
     let pkg = dist.join("pkg");
-    bindgen(&wasm, &pkg, options)?;
+    for (module, wasm) in MODULES.iter().zip(&built) {
+        bindgen(wasm, &pkg, module.out_name, options)?;
+    }
 
-    let module = pkg.join(format!("{OUT_NAME}_bg.wasm"));
     if options.release {
-        header("optimising wasm module (wasm-opt -Oz)");
-        optimise(&wasm, &module)?;
+        header("optimising the wasm modules (wasm-opt -Oz)");
+        for (module, wasm) in MODULES.iter().zip(&built) {
+            optimise(wasm, &pkg.join(format!("{}_bg.wasm", module.out_name)))?;
+        }
     }
 
     header("copying web/ into dist/");
@@ -90,9 +121,11 @@ pub(crate) fn ensure_wasm_target() -> Result<()> {
     )
 }
 
-fn build_widget(options: BuildOptions) -> Result<PathBuf> {
+/// Builds one module and returns a copy of it named after it, which the next build leaves alone.
+fn build_widget(options: BuildOptions, module: &Module) -> Result<PathBuf> {
     let mut command = util::cargo();
     command.args(["build", "-p", "widget", "--lib", "--target", WASM_TARGET]);
+    command.args(module.features);
     if options.release {
         command.arg("--release");
     }
@@ -111,17 +144,22 @@ fn build_widget(options: BuildOptions) -> Result<PathBuf> {
             "make sure crates/widget has `crate-type = [\"cdylib\", \"rlib\"]` in [lib]",
         ));
     }
-    Ok(wasm)
+    let copy = wasm.with_file_name(format!("{}.wasm", module.out_name));
+    std::fs::copy(&wasm, &copy).or_fail(
+        || format!("copying {} to {}", wasm.display(), copy.display()),
+        "check the permissions of the target directory",
+    )?;
+    Ok(copy)
 }
 
-fn bindgen(wasm: &Path, pkg: &Path, options: BuildOptions) -> Result<()> {
+fn bindgen(wasm: &Path, pkg: &Path, out_name: &str, options: BuildOptions) -> Result<()> {
     let fix = "the widget must be built with the same wasm-bindgen version as the xtask \
                (both come from [workspace.dependencies]); run `cargo update -p wasm-bindgen` \
                if Cargo.lock disagrees";
     let mut bindgen = wasm_bindgen_cli_support::Bindgen::new();
     bindgen
         .input_path(wasm)
-        .out_name(OUT_NAME)
+        .out_name(out_name)
         .web(true)
         .or_fail(|| "configuring wasm-bindgen".into(), fix)?
         .typescript(false)
@@ -129,7 +167,7 @@ fn bindgen(wasm: &Path, pkg: &Path, options: BuildOptions) -> Result<()> {
         .keep_debug(!options.release)
         .generate(pkg)
         .or_fail(|| format!("wasm-bindgen on {}", wasm.display()), fix)?;
-    println!("    wrote {}", pkg.display());
+    println!("    wrote {}", pkg.join(format!("{out_name}.js")).display());
     Ok(())
 }
 
@@ -260,10 +298,10 @@ fn minify_scripts(dist: &Path) -> Result<()> {
         );
         return Ok(());
     }
-    for script in [
-        format!("pkg/{OUT_NAME}.js"),
-        "js/jacobian-arm.js".to_owned(),
-    ] {
+    let glue = MODULES
+        .iter()
+        .map(|module| format!("pkg/{}.js", module.out_name));
+    for script in glue.chain(["js/jacobian-arm.js".to_owned()]) {
         let path = dist.join(&script);
         util::run(
             Command::new(&terser)

@@ -113,7 +113,7 @@ fn swap_loader(element: &str, wasm_base64: &str, css: &str) -> Result<String> {
         ));
     };
     let css_literal = js_string(css);
-    // One shared instance here: the glue is inlined once, so it cannot be
+    // One shared instance of the full module here: the glue is inlined once, so it cannot be
     // loaded again for a second instance. A lone file has no lesson or embed page
     // beside it to link to, so it has no share controls unless `share-site` says where.
     let inlined = format!(
@@ -122,6 +122,7 @@ fn swap_loader(element: &str, wasm_base64: &str, css: &str) -> Result<String> {
          const compileModule = () =>\n  \
          WebAssembly.compile(Uint8Array.from(atob('{wasm_base64}'), (c) => c.charCodeAt(0)));\n\
          const loadGlue = async () => standaloneGlue;\n\
+         const preloadedModule = () => 'full';\n\
          const widgetSheet = new CSSStyleSheet();\n\
          widgetSheet.replaceSync({css_literal});\n\
          function styleShadowRoot(root) {{\n  root.adoptedStyleSheets = [widgetSheet];\n  return [];\n}}\n"

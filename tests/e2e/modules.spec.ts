@@ -1,0 +1,61 @@
+// Which build of the module each page loads: the light one (no interactions, no lesson-page
+// wiring) for elements without `interactions`, the full one for elements with them, and only
+// the full one on a page that preloads it, as the lesson page does. Each page is also used, to
+// show the module it got works.
+import { test, expect, type Page } from '@playwright/test';
+
+import { openWidget, readout, slider } from './support/experiment';
+
+/** Collects the names of the wasm modules the page requests. */
+function watchModules(page: Page): string[] {
+  const modules: string[] = [];
+  page.on('request', (request) => {
+    const name = new URL(request.url()).pathname.split('/').pop() ?? '';
+    if (name.endsWith('.wasm')) modules.push(name);
+  });
+  return modules;
+}
+
+test('the embed page loads only the light module, and it runs the experiment', async ({ page }) => {
+  const modules = watchModules(page);
+  await openWidget(page, '/embed.html');
+  await slider(page, 'q1').focus();
+  await page.keyboard.press('ArrowRight');
+  await expect(readout(page, 'tip')).not.toHaveText('(1.000, 1.000)');
+  expect([...new Set(modules)]).toEqual(['jacobian_arm_light_bg.wasm']);
+});
+
+test('the lesson page loads only the full module, for both of its experiments', async ({
+  page,
+}) => {
+  const modules = watchModules(page);
+  await openWidget(page, '/');
+  const handsOn = page.locator('jacobian-arm#hands-on-widget');
+  await handsOn.scrollIntoViewIfNeeded();
+  await expect(handsOn.locator('.interactions')).toBeVisible();
+  // A try button in the text, wired by the full module, sets the first experiment.
+  await page.locator('button.try', { hasText: 'Set the step to 0.1 s' }).click();
+  await expect(readout(page, 'duration')).toHaveText('0.10');
+  expect([...new Set(modules)]).toEqual(['jacobian_arm_bg.wasm']);
+});
+
+test('a page without a preload gives each element the module it needs', async ({ page }) => {
+  const modules = watchModules(page);
+  await page.goto('/fixtures/mixed-modules.html');
+  const plain = page.locator('jacobian-arm#plain');
+  const handsOn = page.locator('jacobian-arm#hands-on');
+  await expect(plain.locator('span[data-readout=tip]')).toHaveText('(1.000, 1.000)');
+  await expect(handsOn.locator('span[data-readout=tip]')).toHaveText('(1.000, 1.000)');
+  await expect(plain.locator('.interactions')).toHaveCount(0);
+  await expect(handsOn.locator('.interactions')).toBeVisible();
+  await expect(handsOn.locator('button.handle').first()).toBeVisible();
+  // Both respond, each on its own.
+  await plain.locator('input[type=range]#slider-q2').focus();
+  await page.keyboard.press('Home');
+  await expect(plain.locator('span[data-readout=rank]')).not.toHaveText('2 of 2');
+  await expect(handsOn.locator('span[data-readout=rank]')).toHaveText('2 of 2');
+  expect([...new Set(modules)].sort()).toEqual([
+    'jacobian_arm_bg.wasm',
+    'jacobian_arm_light_bg.wasm',
+  ]);
+});
