@@ -10,62 +10,32 @@
 
 use wasm_bindgen::prelude::*;
 
-#[wasm_bindgen]
-extern "C" {
-    #[wasm_bindgen(js_namespace = Math, js_name = sin)]
-    fn math_sin(x: f64) -> f64;
-    #[wasm_bindgen(js_namespace = Math, js_name = cos)]
-    fn math_cos(x: f64) -> f64;
-    #[wasm_bindgen(js_namespace = Math, js_name = atan)]
-    fn math_atan(x: f64) -> f64;
-    #[wasm_bindgen(js_namespace = Math, js_name = atan2)]
-    fn math_atan2(y: f64, x: f64) -> f64;
-    #[wasm_bindgen(js_namespace = Math, js_name = acos)]
-    fn math_acos(x: f64) -> f64;
-    #[wasm_bindgen(js_namespace = Math, js_name = log10)]
-    fn math_log10(x: f64) -> f64;
-    #[wasm_bindgen(js_namespace = Math, js_name = pow)]
-    fn math_pow(x: f64, y: f64) -> f64;
-    #[wasm_bindgen(js_namespace = Math, js_name = hypot)]
-    fn math_hypot(x: f64, y: f64) -> f64;
+/// Imports each function from `Math` and defines the libm symbol of the same name over it.
+macro_rules! from_browser_math {
+    ($($name:ident => $import:ident($($arg:ident),+);)+) => {
+        #[wasm_bindgen]
+        extern "C" {
+            $(
+                #[wasm_bindgen(js_namespace = Math, js_name = $name)]
+                fn $import($($arg: f64),+) -> f64;
+            )+
+        }
+        $(
+            #[unsafe(no_mangle)]
+            extern "C" fn $name($($arg: f64),+) -> f64 {
+                $import($($arg),+)
+            }
+        )+
+    };
 }
 
-#[unsafe(no_mangle)]
-extern "C" fn sin(x: f64) -> f64 {
-    math_sin(x)
-}
-
-#[unsafe(no_mangle)]
-extern "C" fn cos(x: f64) -> f64 {
-    math_cos(x)
-}
-
-#[unsafe(no_mangle)]
-extern "C" fn atan(x: f64) -> f64 {
-    math_atan(x)
-}
-
-#[unsafe(no_mangle)]
-extern "C" fn atan2(y: f64, x: f64) -> f64 {
-    math_atan2(y, x)
-}
-
-#[unsafe(no_mangle)]
-extern "C" fn acos(x: f64) -> f64 {
-    math_acos(x)
-}
-
-#[unsafe(no_mangle)]
-extern "C" fn log10(x: f64) -> f64 {
-    math_log10(x)
-}
-
-#[unsafe(no_mangle)]
-extern "C" fn pow(x: f64, y: f64) -> f64 {
-    math_pow(x, y)
-}
-
-#[unsafe(no_mangle)]
-extern "C" fn hypot(x: f64, y: f64) -> f64 {
-    math_hypot(x, y)
+from_browser_math! {
+    sin => math_sin(x);
+    cos => math_cos(x);
+    atan => math_atan(x);
+    atan2 => math_atan2(y, x);
+    acos => math_acos(x);
+    log10 => math_log10(x);
+    pow => math_pow(x, y);
+    hypot => math_hypot(x, y);
 }

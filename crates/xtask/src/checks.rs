@@ -121,38 +121,22 @@ fn clippy_native() -> Result<()> {
 
 fn clippy_wasm() -> Result<()> {
     dist::ensure_wasm_target()?;
-    util::run(
-        util::cargo().args([
-            "clippy",
-            "-p",
-            "widget",
-            "--target",
-            WASM_TARGET,
-            "--all-targets",
-            "--",
-            "-D",
-            "warnings",
-        ]),
-        "fix the clippy findings above; reproduce with \
-         `cargo clippy -p widget --target wasm32-unknown-unknown --all-targets -- -D warnings`",
-    )?;
-    // The light module: the same crate without its features.
-    util::run(
-        util::cargo().args([
-            "clippy",
-            "-p",
-            "widget",
-            "--target",
-            WASM_TARGET,
-            "--no-default-features",
-            "--",
-            "-D",
-            "warnings",
-        ]),
-        "fix the clippy findings above, which only the light module's build has (code that \
-         only the interactions or the lesson page use); reproduce with `cargo clippy -p widget \
-         --target wasm32-unknown-unknown --no-default-features -- -D warnings`",
-    )
+    // The full module with its tests, then the light one: the same crate without its features,
+    // where code that only the interactions or the lesson page use would be dead.
+    for build in [["--all-targets"], ["--no-default-features"]] {
+        let shown = format!(
+            "cargo clippy -p widget --target {WASM_TARGET} {} -- -D warnings",
+            build[0]
+        );
+        util::run(
+            util::cargo()
+                .args(["clippy", "-p", "widget", "--target", WASM_TARGET])
+                .args(build)
+                .args(["--", "-D", "warnings"]),
+            &format!("fix the clippy findings above; reproduce with `{shown}`"),
+        )?;
+    }
+    Ok(())
 }
 
 fn test_native() -> Result<()> {
