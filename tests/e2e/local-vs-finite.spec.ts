@@ -315,10 +315,12 @@ test.describe('motion over the step', () => {
   });
 
   test('Play sweeps the arm to the exact step and stops there', async ({ page }) => {
-    // The sweep runs on animation frames and their timestamps. A fake clock advances them
-    // only when the test says so, so a loaded machine cannot skip a step of the sweep.
+    // The sweep runs on animation frames and their timestamps. A fake clock, paused once the
+    // page is up, advances them only when the test says so, so a loaded machine cannot skip a
+    // step of the sweep. (An installed clock that is not paused still follows real time.)
     await page.clock.install();
     await openWidget(page, '/embed.html');
+    await page.clock.pauseAt((await page.evaluate(() => Date.now())) + 1_000);
     const tip = plotMark(page, 'arm', 'tip');
     const start = await centre(tip);
     await expect(playButton(page)).toBeEnabled();

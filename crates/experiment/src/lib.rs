@@ -12,6 +12,8 @@
 //! # Ok::<(), kinematics::InputError>(())
 //! ```
 
+use std::rc::Rc;
+
 mod analysis;
 mod controls;
 pub mod exercise;
@@ -57,7 +59,8 @@ pub struct Scene {
     /// The short summary a live region announces.
     pub announcement: String,
     /// One scene per entry of [`PLOTS`], in the same order.
-    pub plots: Vec<PlotScene>,
+    /// Shared: a plot that depends only on what did not change is the very same scene.
+    pub plots: Vec<Rc<PlotScene>>,
     /// The readouts, notes and handle labels of the interactions.
     pub manipulation: ManipulationScene,
 }

@@ -55,7 +55,7 @@ fn attr<'a>(mark: &'a Mark, name: &str) -> &'a str {
     mark.attrs
         .iter()
         .find(|(key, _)| *key == name)
-        .map(|(_, value)| value.as_str())
+        .map(|(_, value)| value.as_ref())
         .unwrap_or_else(|| panic!("{} has {name}", mark.key))
 }
 
@@ -514,7 +514,7 @@ fn no_state_shows_nan_or_negative_zero_in_the_new_views() {
                     .chain(plot.all_marks().map(|mark| mark.text.as_str()))
                     .chain(
                         plot.all_marks()
-                            .flat_map(|mark| mark.attrs.iter().map(|(_, v)| v.as_str())),
+                            .flat_map(|mark| mark.attrs.iter().map(|(_, v)| v.as_ref())),
                     );
                 for text in texts {
                     assert!(

@@ -7,6 +7,8 @@
 //! Only compile-time text goes into it (specs, labels, keys, all escaped);
 //! values from attributes, URLs or typing are only ever set as text later.
 
+use std::rc::Rc;
+
 use experiment::plot::svg::{escape, swatch_markup};
 use experiment::plot::{PLOTS, PlotScene};
 use experiment::{CONTROLS, Overlays, Preset, READOUT_KEYS, Readout};
@@ -66,7 +68,7 @@ impl Default for Parts {
 /// and readouts, and returns handles to what changes.
 pub(crate) fn build(
     container: &Element,
-    plots: &[PlotScene],
+    plots: &[Rc<PlotScene>],
     readouts: &[Readout],
     parts: &Parts,
 ) -> Result<Elements, JsValue> {
@@ -121,7 +123,7 @@ pub(crate) fn build(
 }
 
 /// The widget's static structure as markup.
-fn markup(plots: &[PlotScene], readouts: &[Readout], parts: &Parts) -> String {
+fn markup(plots: &[Rc<PlotScene>], readouts: &[Readout], parts: &Parts) -> String {
     let hidden = |shown: bool| if shown { "" } else { " hidden" };
     let mut out = String::with_capacity(16 * 1024);
     out.push_str("<p class=\"notice\" role=\"status\" hidden></p><div class=\"layout\">");

@@ -23,7 +23,8 @@ use std::cell::RefCell;
 use std::rc::Rc;
 
 use experiment::{
-    CONTROLS, ControlId, Controls, Notice, Overlay, Overlays, Preset, Scene, ViewOptions, view_with,
+    CONTROLS, ControlId, Controls, Notice, Overlay, Overlays, PlotScene, Preset, Scene,
+    ViewOptions, view_with,
 };
 use wasm_bindgen::JsCast;
 use wasm_bindgen::prelude::*;
@@ -109,6 +110,8 @@ struct Cache {
     marks: Vec<Vec<MarkCache>>,
     /// Each plot's axes as last written.
     axes: Vec<Option<Rc<[experiment::plot::Mark]>>>,
+    /// Each plot's scene as last written.
+    plots: Vec<Option<Rc<PlotScene>>>,
 }
 
 #[derive(Default, Clone)]
@@ -629,6 +632,7 @@ impl Inner {
         }
         self.cache.marks.resize(scene.plots.len(), Vec::new());
         let cache_axes = &self.cache.axes;
+        let cache_plots = &self.cache.plots;
         for (index, ((plot, plot_elements), cache)) in scene
             .plots
             .iter()
@@ -636,6 +640,11 @@ impl Inner {
             .zip(&mut self.cache.marks)
             .enumerate()
         {
+            // The same scene again (the step-error plot while only q₁ moves): nothing to do.
+            let written = cache_plots.get(index).and_then(Option::as_ref);
+            if written.is_some_and(|written| Rc::ptr_eq(written, plot)) {
+                continue;
+            }
             cache.resize(plot.axes.len() + plot.marks.len(), MarkCache::default());
             // The view model hands back the very same axes while the range holds: nothing
             // of them can have changed, so they are not even compared.
@@ -657,6 +666,11 @@ impl Inner {
             .plots
             .iter()
             .map(|plot| Some(Rc::clone(&plot.axes)))
+            .collect();
+        self.cache.plots = scene
+            .plots
+            .iter()
+            .map(|plot| Some(Rc::clone(plot)))
             .collect();
         for (preset, button) in &elements.preset_buttons {
             let pressed = Preset::matching(&self.controls) == Some(*preset);
@@ -734,9 +748,10 @@ impl Inner {
 fn apply_mark(element: &Element, mark: &experiment::plot::Mark, cached: &mut MarkCache) {
     cached.attrs.resize(mark.attrs.len(), String::new());
     for ((name, value), last) in mark.attrs.iter().zip(cached.attrs.iter_mut()) {
-        if last != value {
+        if last.as_str() != value.as_ref() {
             let _ = element.set_attribute(name, value);
-            last.clone_from(value);
+            last.clear();
+            last.push_str(value);
         }
     }
     if cached.text != mark.text {

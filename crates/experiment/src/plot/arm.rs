@@ -4,6 +4,8 @@
 //! (the exact tip path, an arc, beside the straight linear path, and the arm
 //! at the time the motion control shows).
 
+use std::rc::Rc;
+
 use kinematics::DVec2;
 use kinematics::format::{fixed, pair};
 
@@ -101,7 +103,7 @@ pub fn frame(analysis: &Analysis) -> Frame {
     Frame::fit(extent, 1.0)
 }
 
-fn scene(analysis: &Analysis) -> PlotScene {
+fn scene(analysis: &Analysis) -> Rc<PlotScene> {
     let step = &analysis.step;
     let overlays = analysis.options.overlays;
     let show_ellipse = overlays.contains(Overlay::Ellipse);
@@ -270,12 +272,12 @@ fn scene(analysis: &Analysis) -> PlotScene {
         point_row("Linear prediction", step.linear),
         point_row("Exact step", step.exact),
     ];
-    PlotScene {
+    Rc::new(PlotScene {
         description,
         axes,
         marks,
         table,
-    }
+    })
 }
 
 fn line(shown: bool, key: &'static str, class: &'static str, from: DVec2, to: DVec2) -> Mark {

@@ -5,6 +5,7 @@
 //! has stopped being local.
 
 use std::cell::RefCell;
+use std::rc::Rc;
 
 use kinematics::DVec2;
 use kinematics::format::fixed;
@@ -49,12 +50,12 @@ pub const SPEC: PlotSpec = PlotSpec {
 const X_LOW: i32 = -3;
 const X_HIGH: i32 = 0;
 
-fn scene(analysis: &Analysis) -> PlotScene {
+fn scene(analysis: &Analysis) -> Rc<PlotScene> {
     // The plot is a function of these three alone, none of which moves with q₁: a drag of the
     // shoulder gets the last scene back instead of a new one.
     type Key = (Convergence, f64, f64);
     thread_local! {
-        static LAST: RefCell<Option<(Key, PlotScene)>> = const { RefCell::new(None) };
+        static LAST: RefCell<Option<(Key, Rc<PlotScene>)>> = const { RefCell::new(None) };
     }
     let key = (
         analysis.convergence,
@@ -64,12 +65,12 @@ fn scene(analysis: &Analysis) -> PlotScene {
     if let Some(scene) = LAST.with_borrow(|last| {
         last.as_ref()
             .filter(|(seen, _)| *seen == key)
-            .map(|(_, scene)| scene.clone())
+            .map(|(_, scene)| Rc::clone(scene))
     }) {
         return scene;
     }
-    let scene = draw(analysis);
-    LAST.set(Some((key, scene.clone())));
+    let scene = Rc::new(draw(analysis));
+    LAST.set(Some((key, Rc::clone(&scene))));
     scene
 }
 

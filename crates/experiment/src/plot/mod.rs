@@ -14,6 +14,7 @@ pub mod path;
 pub mod svg;
 pub mod velocity;
 
+use std::borrow::Cow;
 use std::rc::Rc;
 
 use crate::analysis::Analysis;
@@ -75,8 +76,9 @@ pub struct Mark {
     pub tag: Tag,
     /// CSS class that gives the mark its colour, dash and shape.
     pub class: &'static str,
-    /// Geometry attributes, in SVG user units.
-    pub attrs: Vec<(&'static str, String)>,
+    /// Geometry attributes, in SVG user units. Borrowed for the constant values of hidden
+    /// marks, so that they cost no allocation.
+    pub attrs: Vec<(&'static str, Cow<'static, str>)>,
     /// Text content (for [`Tag::Text`]), else empty.
     pub text: String,
     /// False when the mark has nothing to show (a zero vector, an unused tick).
@@ -99,7 +101,7 @@ impl Mark {
 
     /// The mark with one more attribute.
     pub fn attr(mut self, name: &'static str, value: String) -> Mark {
-        self.attrs.push((name, value));
+        self.attrs.push((name, Cow::Owned(value)));
         self
     }
 
@@ -125,22 +127,17 @@ impl Mark {
 
     // Kept out of line: `when` is instantiated once per call site, this once.
     #[inline(never)]
-    fn blank(self) -> Mark {
-        let attrs = self
-            .tag
-            .geometry()
-            .iter()
-            .map(|&name| {
-                let value = if matches!(name, "d" | "points") {
-                    ""
-                } else {
-                    "0"
-                };
-                (name, value.to_owned())
-            })
-            .collect();
+    fn blank(mut self) -> Mark {
+        self.attrs.clear();
+        self.attrs.extend(self.tag.geometry().iter().map(|&name| {
+            let value = if matches!(name, "d" | "points") {
+                ""
+            } else {
+                "0"
+            };
+            (name, Cow::Borrowed(value))
+        }));
         Mark {
-            attrs,
             text: String::new(),
             visible: false,
             ..self
@@ -209,7 +206,7 @@ pub struct PlotSpec {
     /// Column headings of the plot's data table, the first over the row headers.
     pub table_columns: &'static [&'static str],
     /// Draws the plot for a state.
-    pub scene: fn(&Analysis) -> PlotScene,
+    pub scene: fn(&Analysis) -> Rc<PlotScene>,
 }
 
 /// Every plot, in display order.

@@ -3,6 +3,8 @@
 //! the null-space overlay, the one line every velocity lies on and the rates
 //! that give none.
 
+use std::rc::Rc;
+
 use kinematics::format::{fixed, pair};
 use kinematics::{DVec2, Singularity};
 
@@ -63,7 +65,7 @@ pub fn frame(analysis: &Analysis) -> Frame {
     Frame::fit(extent, 1.0)
 }
 
-fn scene(analysis: &Analysis) -> PlotScene {
+fn scene(analysis: &Analysis) -> Rc<PlotScene> {
     let contributions = &analysis.contributions;
     let vectors = [
         contributions.shoulder,
@@ -143,12 +145,12 @@ fn scene(analysis: &Analysis) -> PlotScene {
         point_row("Elbow contribution", analysis.contributions.elbow),
         point_row("Sum: tip velocity", analysis.velocity),
     ];
-    PlotScene {
+    Rc::new(PlotScene {
         description,
         axes,
         marks,
         table,
-    }
+    })
 }
 
 /// The line through the origin along the one reachable direction, across the
