@@ -59,3 +59,25 @@ test('a page without a preload gives each element the module it needs', async ({
     'jacobian_arm_light_bg.wasm',
   ]);
 });
+
+test('interactions set just after the element is added still get the full module', async ({
+  page,
+}) => {
+  const modules = watchModules(page);
+  await page.goto('/fixtures/mixed-modules.html');
+  await expect(page.locator('jacobian-arm#plain span[data-readout=tip]')).toHaveText(
+    '(1.000, 1.000)',
+  );
+  // As a framework would: create, insert, then set the attributes.
+  await page.evaluate(() => {
+    const element = document.createElement('jacobian-arm');
+    element.id = 'late';
+    document.querySelector('main')?.append(element);
+    element.setAttribute('interactions', 'gradient');
+  });
+  const late = page.locator('jacobian-arm#late');
+  await expect(late.locator('span[data-readout=tip]')).toHaveText('(1.000, 1.000)');
+  await expect(late.locator('.interactions')).toBeVisible();
+  await expect(late.locator('button[data-action=descend]')).toBeVisible();
+  expect(modules).toContain('jacobian_arm_bg.wasm');
+});

@@ -136,24 +136,37 @@ class JacobianArm extends HTMLElement {
     const root = this.shadowRoot ?? this.attachShadow({ mode: 'open' });
     if (this.widget || this.starting) return;
     this.starting = true;
-    root.replaceChildren(...styleShadowRoot(root), document.createElement('slot'));
-    instantiate(moduleFor(this)).then(
-      (glue) => {
+    const showStaticPicture = () =>
+      root.replaceChildren(...styleShadowRoot(root), document.createElement('slot'));
+    showStaticPicture();
+    /** @param {'full' | 'light'} name */
+    const start = async (name) => {
+      const glue = await instantiate(name);
+      // `interactions` set after the element was added still counts, up to the moment
+      // the widget is built: then it needs the other module.
+      const wanted = moduleFor(this);
+      if (wanted !== name) return start(wanted);
+      this.starting = false;
+      if (!this.isConnected || this.widget) return;
+      root.querySelector('slot')?.remove();
+      this.widget = new glue.Widget(this, root, siteUrl);
+      if (this.pendingState) this.widget.setState(this.pendingState);
+      this.pendingState = undefined;
+      // Only the full module has the lesson page's wiring.
+      if (glue.wireLessonPage) lessonPageWired ??= wireWhenParsed(glue);
+    };
+    // A microtask later, so that attributes set just after the element was added count.
+    queueMicrotask(() => {
+      start(moduleFor(this)).catch((error) => {
         this.starting = false;
-        if (!this.isConnected || this.widget) return;
-        root.querySelector('slot')?.remove();
-        this.widget = new glue.Widget(this, root, siteUrl);
-        if (this.pendingState) this.widget.setState(this.pendingState);
-        this.pendingState = undefined;
-        // Only the full module has the lesson page's wiring.
-        if (glue.wireLessonPage) lessonPageReady ??= wireWhenParsed(glue);
-      },
-      (error) => {
-        this.starting = false;
+        this.widget?.free();
+        this.widget = undefined;
+        // Whatever a widget that failed half-way left is replaced by the static picture.
+        showStaticPicture();
         this.setAttribute('data-failed', '');
         console.error('jacobian-arm: the interactive experiment could not start.', error);
-      },
-    );
+      });
+    });
   }
 
   /** @returns {void} */
@@ -179,20 +192,29 @@ class JacobianArm extends HTMLElement {
   }
 }
 
-/** Set once the lesson page's buttons and answer boxes are wired. */
-let lessonPageReady;
+/** Set once the lesson page's buttons and answer boxes are wired, or about to be. */
+let lessonPageWired;
 
 /**
  * Wires the lesson page once the whole document is parsed: an `async` script
  * can start the first widget before the lesson's later buttons exist.
  * @param {object} glue
- * @returns {Promise<void>}
+ * @returns {true}
  */
 function wireWhenParsed(glue) {
-  if (document.readyState !== 'loading') return Promise.resolve(glue.wireLessonPage());
-  return new Promise((resolve) => {
-    document.addEventListener('DOMContentLoaded', () => resolve(glue.wireLessonPage()), { once: true });
-  });
+  const wire = () => {
+    try {
+      glue.wireLessonPage();
+    } catch (error) {
+      console.error("jacobian-arm: the lesson page's buttons could not be wired.", error);
+    }
+  };
+  if (document.readyState === 'loading') {
+    document.addEventListener('DOMContentLoaded', wire, { once: true });
+  } else {
+    wire();
+  }
+  return true;
 }
 
 customElements.define('jacobian-arm', JacobianArm);

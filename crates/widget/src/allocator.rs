@@ -34,6 +34,10 @@ struct Heap {
 /// feature), which is what makes the unsynchronised cell sound.
 pub(crate) struct PowerOfTwoBlocks(UnsafeCell<Heap>);
 
+// A build with threads would need a lock here.
+#[cfg(target_feature = "atomics")]
+compile_error!("the widget's allocator assumes one thread; build without the `atomics` feature");
+
 // SAFETY: wasm32-unknown-unknown without the atomics feature runs one thread.
 unsafe impl Sync for PowerOfTwoBlocks {}
 
@@ -48,7 +52,8 @@ impl PowerOfTwoBlocks {
 }
 
 /// The size class of a request: blocks of 2^class bytes, aligned to their
-/// size up to a page, serve any alignment up to their size.
+/// size up to a page, serve any alignment up to their size (and up to a page;
+/// a larger alignment is refused).
 fn class_of(layout: Layout) -> usize {
     let size = layout.size().max(layout.align()).max(1 << SMALLEST_CLASS);
     size.next_power_of_two().trailing_zeros() as usize
@@ -61,8 +66,13 @@ impl Heap {
         let size = 1usize << class;
         let align = size.min(PAGE);
         loop {
-            let start = (self.next + align - 1) & !(align - 1);
-            if let Some(end) = start.checked_add(size).filter(|&end| end <= self.end) {
+            let fits = self
+                .next
+                .checked_add(align - 1)
+                .map(|unaligned| unaligned & !(align - 1))
+                .and_then(|start| Some((start, start.checked_add(size)?)))
+                .filter(|&(_, end)| end <= self.end);
+            if let Some((start, end)) = fits {
                 self.next = end;
                 return start as *mut u8;
             }
@@ -71,12 +81,19 @@ impl Heap {
             if previous == usize::MAX {
                 return null_mut();
             }
-            let base = previous * PAGE;
+            // The pages that end a full 4 GiB memory end at 2³², one past what `usize`
+            // holds here: they are given up rather than let the arithmetic wrap.
+            let Some((base, end)) = previous
+                .checked_mul(PAGE)
+                .and_then(|base| Some((base, base.checked_add(pages * PAGE)?)))
+            else {
+                return null_mut();
+            };
             // Memory grown by someone else since: start afresh at the new pages.
             if base != self.end {
                 self.next = base;
             }
-            self.end = base + pages * PAGE;
+            self.end = end;
         }
     }
 }
@@ -87,6 +104,10 @@ impl Heap {
 // goes back on the list of that same class.
 unsafe impl GlobalAlloc for PowerOfTwoBlocks {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        // Blocks are aligned to their size only up to a page.
+        if layout.align() > PAGE {
+            return null_mut();
+        }
         // SAFETY: one thread, and no reference into the heap outlives a call.
         let heap = unsafe { &mut *self.0.get() };
         let class = class_of(layout);

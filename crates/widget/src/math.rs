@@ -35,6 +35,7 @@ from_browser_math! {
     atan => math_atan(x);
     atan2 => math_atan2(y, x);
     acos => math_acos(x);
+    log => math_log(x);
     log10 => math_log10(x);
     pow => math_pow(x, y);
     hypot => math_hypot(x, y);

@@ -102,6 +102,12 @@ fn allocator_keeps_blocks_intact_through_reuse_and_growth() {
             "a block was overwritten"
         );
     }
+    // Alignments beyond a page are refused rather than served misaligned.
+    let huge = std::alloc::Layout::from_size_align(16, 1 << 17).expect("a layout");
+    // SAFETY: a valid, non-zero layout; the null result is only compared.
+    #[allow(unsafe_code)]
+    let refused = unsafe { std::alloc::alloc(huge) }.is_null();
+    assert!(refused, "an alignment of 128 KiB is refused");
     let big = vec![7u64; 300_000];
     assert!(big.iter().all(|&value| value == 7));
     #[repr(align(4096))]
@@ -124,6 +130,8 @@ fn transcendental_functions_match_known_values() {
     );
     assert_eq!(std::hint::black_box(-1.0f64).acos(), std::f64::consts::PI);
     assert_eq!(std::hint::black_box(1000.0f64).log10(), 3.0);
+    assert_eq!(std::hint::black_box(1.0f64).ln(), 0.0);
+    assert!((std::hint::black_box(std::f64::consts::E).ln() - 1.0).abs() < 1e-15);
     assert_eq!(std::hint::black_box(3.0f64).hypot(4.0), 5.0);
     assert_eq!(std::hint::black_box(10.0f64).powf(-3.0), 0.001);
     // A huge argument needs the careful reduction libm would have carried.
