@@ -1,7 +1,5 @@
 //! Every number the experiment shows, computed once per update by the core.
 
-use std::cell::Cell;
-
 use kinematics::{
     Angles, Arm, Contributions, DMat2, DVec2, ErrorSample, FiniteStep, InputError, JointRates,
     LocalSlope, Pose, Singularity, VelocityEllipse, contributions, elbow_position, error_floor,
@@ -11,6 +9,7 @@ use kinematics::{
 use crate::controls::{ControlId, Controls};
 use crate::manipulation::settle;
 use crate::manipulation_view::{ManipulationAnalysis, analyse_manipulation};
+use crate::memo::{Memo, memoised};
 use crate::options::ViewOptions;
 
 /// Durations on the convergence curve: 10 per decade from 10⁻³ s to 1 s. Each segment then
@@ -149,36 +148,31 @@ fn convergence(
     duration: f64,
 ) -> Result<Convergence, InputError> {
     // Nothing here depends on q₁ (see `kinematics::finite_step`), so it is computed with the
-    // shoulder at 0 and kept: while a reader drags the shoulder, the 31 steps are not redone.
-    type Key = (Arm, f64, JointRates, f64);
+    // shoulder at 0, where a finite step is evaluated once rather than twice, and kept: while
+    // a reader drags the shoulder, the 31 steps are not redone.
     thread_local! {
-        static LAST: Cell<Option<(Key, Convergence)>> = const { Cell::new(None) };
+        static MEMO: Memo<(Arm, f64, JointRates, f64), Result<Convergence, InputError>> =
+            const { Memo::new(Vec::new()) };
     }
     let key = (*arm, angles.elbow(), rates, duration);
-    if let Some((seen, convergence)) = LAST.get()
-        && seen == key
-    {
-        return Ok(convergence);
-    }
-    let level = Angles::new(0.0, angles.elbow())?;
-    let durations = curve_durations();
-    let mut samples = [ErrorSample {
-        duration: 0.0,
-        error: 0.0,
-    }; CURVE_POINTS];
-    for (sample, duration) in samples.iter_mut().zip(durations) {
-        *sample = ErrorSample {
-            duration,
-            error: finite_step(arm, level, rates, duration)?.error,
-        };
-    }
-    let convergence = Convergence {
-        samples,
-        slope: local_slope(arm, level, rates, duration)?,
-        floor: error_floor(arm),
-    };
-    LAST.set(Some((key, convergence)));
-    Ok(convergence)
+    memoised(&MEMO, key, || {
+        let level = Angles::new(0.0, angles.elbow())?;
+        let mut samples = [ErrorSample {
+            duration: 0.0,
+            error: 0.0,
+        }; CURVE_POINTS];
+        for (sample, duration) in samples.iter_mut().zip(curve_durations()) {
+            *sample = ErrorSample {
+                duration,
+                error: finite_step(arm, level, rates, duration)?.error,
+            };
+        }
+        Ok(Convergence {
+            samples,
+            slope: local_slope(arm, level, rates, duration)?,
+            floor: error_floor(arm),
+        })
+    })
 }
 
 fn motion(

@@ -19,6 +19,7 @@ mod controls;
 pub mod exercise;
 pub mod manipulation;
 mod manipulation_view;
+mod memo;
 mod options;
 pub mod plot;
 mod preset;

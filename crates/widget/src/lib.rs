@@ -31,11 +31,11 @@ use wasm_bindgen::prelude::*;
 use web_sys::{Element, HtmlElement, HtmlInputElement, ShadowRoot};
 
 use crate::build::{Elements, Parts, build};
+use crate::dom::{Listener, document, html};
 
 #[cfg(target_arch = "wasm32")]
 #[global_allocator]
 static ALLOCATOR: allocator::PowerOfTwoBlocks = allocator::PowerOfTwoBlocks::new();
-use crate::dom::{Listener, document, html};
 
 #[cfg(feature = "lesson-page")]
 pub use lesson::wire_lesson_page;
@@ -108,10 +108,8 @@ struct Inner {
 struct Cache {
     texts: Vec<String>,
     marks: Vec<Vec<MarkCache>>,
-    /// Each plot's axes as last written.
-    axes: Vec<Option<Rc<[experiment::plot::Mark]>>>,
-    /// Each plot's scene as last written.
-    plots: Vec<Option<Rc<PlotScene>>>,
+    /// Each plot's scene as last written, its axes with it.
+    plots: Vec<Rc<PlotScene>>,
 }
 
 #[derive(Default, Clone)]
@@ -631,8 +629,7 @@ impl Inner {
             }
         }
         self.cache.marks.resize(scene.plots.len(), Vec::new());
-        let cache_axes = &self.cache.axes;
-        let cache_plots = &self.cache.plots;
+        let written_plots = &self.cache.plots;
         for (index, ((plot, plot_elements), cache)) in scene
             .plots
             .iter()
@@ -640,18 +637,15 @@ impl Inner {
             .zip(&mut self.cache.marks)
             .enumerate()
         {
-            // The same scene again (the step-error plot while only q₁ moves): nothing to do.
-            let written = cache_plots.get(index).and_then(Option::as_ref);
+            // The view model hands back the very same scene (the step-error plot while only
+            // q₁ moves) or the very same axes (while the range holds): nothing of them can
+            // have changed, so they are not even compared.
+            let written = written_plots.get(index);
             if written.is_some_and(|written| Rc::ptr_eq(written, plot)) {
                 continue;
             }
             cache.resize(plot.axes.len() + plot.marks.len(), MarkCache::default());
-            // The view model hands back the very same axes while the range holds: nothing
-            // of them can have changed, so they are not even compared.
-            let axes_written = cache_axes
-                .get(index)
-                .and_then(Option::as_ref)
-                .is_some_and(|written| Rc::ptr_eq(written, &plot.axes));
+            let axes_written = written.is_some_and(|written| Rc::ptr_eq(&written.axes, &plot.axes));
             let skip = if axes_written { plot.axes.len() } else { 0 };
             for ((mark, element), cached) in plot
                 .all_marks()
@@ -662,16 +656,7 @@ impl Inner {
                 apply_mark(element, mark, cached);
             }
         }
-        self.cache.axes = scene
-            .plots
-            .iter()
-            .map(|plot| Some(Rc::clone(&plot.axes)))
-            .collect();
-        self.cache.plots = scene
-            .plots
-            .iter()
-            .map(|plot| Some(Rc::clone(plot)))
-            .collect();
+        self.cache.plots.clone_from(&scene.plots);
         for (preset, button) in &elements.preset_buttons {
             let pressed = Preset::matching(&self.controls) == Some(*preset);
             let _ = button.set_attribute("aria-pressed", if pressed { "true" } else { "false" });

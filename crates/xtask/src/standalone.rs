@@ -7,6 +7,7 @@
 
 use std::path::Path;
 
+use crate::dist::OUT_NAME;
 use crate::util::{Error, OrFail, Result};
 
 const BEGIN: &str = "// standalone: begin";
@@ -20,11 +21,11 @@ pub(crate) fn write(dist: &Path) -> Result<()> {
             "run the whole build; the standalone page is made from its output",
         )
     };
-    let glue = inline_glue(&read("pkg/jacobian_arm.js")?)?;
-    let wasm = std::fs::read(dist.join("pkg/jacobian_arm_bg.wasm")).or_fail(
-        || "reading dist/pkg/jacobian_arm_bg.wasm".into(),
-        "run the whole build",
-    )?;
+    // The full module: the file may hold any element, interactions and all.
+    let glue = inline_glue(&read(&format!("pkg/{OUT_NAME}.js"))?)?;
+    let module = format!("pkg/{OUT_NAME}_bg.wasm");
+    let wasm = std::fs::read(dist.join(&module))
+        .or_fail(|| format!("reading dist/{module}"), "run the whole build")?;
     let widget_css = format!("{}\n{}", read("css/marks.css")?, read("css/widget.css")?);
     let element = swap_loader(&read("js/jacobian-arm.js")?, &base64(&wasm), &widget_css)?;
     let script = format!("{glue}\nconst init = __wbg_init;\n{element}");

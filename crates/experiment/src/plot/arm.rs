@@ -130,31 +130,38 @@ fn scene(analysis: &Analysis) -> Rc<PlotScene> {
     let exact = frame.to_px(step.exact);
     let linear_now = frame.to_px(motion.linear);
 
-    let mut outline = SvgPath::with_points(4);
-    if show_ellipse && ellipse.is_degenerate() {
-        outline.move_to(frame.to_px(analysis.tip - major));
-        outline.line_to(frame.to_px(analysis.tip + major));
-    } else if show_ellipse {
-        // Two half arcs, end to end of the major axis: the exact ellipse in a dozen numbers
-        // where a polygon needs well over a hundred, formatted on every update.
-        let major_px = frame.to_px(analysis.tip + major) - start_tip;
-        let minor_px = frame.to_px(analysis.tip + minor) - start_tip;
-        let radii = DVec2::new(major_px.length(), minor_px.length());
-        let rotation = major_px.y.atan2(major_px.x).to_degrees();
-        outline.move_to(start_tip + major_px);
-        outline.arc_to(radii, rotation, start_tip - major_px);
-        outline.arc_to(radii, rotation, start_tip + major_px);
-        outline.close();
-    }
-    let mut exact_path = SvgPath::with_points(motion.path.len());
-    for (index, point) in motion.path.iter().enumerate().filter(|_| show_motion) {
-        let point = frame.to_px(*point);
-        if index == 0 {
-            exact_path.move_to(point);
+    // Built only for a mark that is shown (see `Mark::when`).
+    let ellipse_outline = || {
+        let mut outline = SvgPath::with_points(4);
+        if ellipse.is_degenerate() {
+            outline.move_to(frame.to_px(analysis.tip - major));
+            outline.line_to(frame.to_px(analysis.tip + major));
         } else {
-            exact_path.line_to(point);
+            // Two half arcs, end to end of the major axis: the exact ellipse in a dozen
+            // numbers where a polygon needs well over a hundred, formatted on every update.
+            let major_px = frame.to_px(analysis.tip + major) - start_tip;
+            let minor_px = frame.to_px(analysis.tip + minor) - start_tip;
+            let radii = DVec2::new(major_px.length(), minor_px.length());
+            let rotation = major_px.y.atan2(major_px.x).to_degrees();
+            outline.move_to(start_tip + major_px);
+            outline.arc_to(radii, rotation, start_tip - major_px);
+            outline.arc_to(radii, rotation, start_tip + major_px);
+            outline.close();
         }
-    }
+        outline.0
+    };
+    let exact_path = || {
+        let mut path = SvgPath::with_points(motion.path.len());
+        for (index, point) in motion.path.iter().enumerate() {
+            let point = frame.to_px(*point);
+            if index == 0 {
+                path.move_to(point);
+            } else {
+                path.line_to(point);
+            }
+        }
+        path.0
+    };
 
     let axes = frame.marks("x (m)", "y (m)");
     let mut marks = Vec::new();
@@ -164,7 +171,7 @@ fn scene(analysis: &Analysis) -> Rc<PlotScene> {
             .attr("cy", px(shoulder.y))
             .attr("r", px(reach * frame.scale())),
         Mark::new("ellipse", Tag::Path, "mark-ellipse")
-            .when(show_ellipse, |mark| mark.attr("d", outline.0)),
+            .when(show_ellipse, |mark| mark.attr("d", ellipse_outline())),
         line(
             show_ellipse,
             "ellipse-major",
@@ -201,7 +208,7 @@ fn scene(analysis: &Analysis) -> Rc<PlotScene> {
             linear,
         ),
         Mark::new("path-exact", Tag::Path, "mark-path-exact")
-            .when(show_motion, |mark| mark.attr("d", exact_path.0)),
+            .when(show_motion, |mark| mark.attr("d", exact_path())),
         line(true, "upper-link", "mark-link", shoulder, elbow),
         line(true, "fore-link", "mark-link", elbow, tip),
         circle(true, "shoulder-joint", "mark-joint", shoulder, 5.0),

@@ -6,7 +6,8 @@ use std::rc::Rc;
 use kinematics::DVec2;
 use kinematics::format::fixed;
 
-use super::{Mark, MarkMemo, SIZE, Tag, memoised, px};
+use super::{Mark, SIZE, Tag, px};
+use crate::memo::{Memo, memoised};
 use crate::plot::path::{PathSink, SvgPath};
 
 /// Left and bottom margins hold tick labels; the plot area is square.
@@ -115,10 +116,10 @@ impl Frame {
     /// The frame, grid, axes through the origin, tick labels and axis labels.
     pub fn marks(&self, x_label: &'static str, y_label: &'static str) -> Rc<[Mark]> {
         thread_local! {
-            static MEMO: MarkMemo<(Frame, &'static str, &'static str)> = const { MarkMemo::new(Vec::new()) };
+            static MEMO: Memo<(Frame, &'static str, &'static str), Rc<[Mark]>> = const { Memo::new(Vec::new()) };
         }
         memoised(&MEMO, (*self, x_label, y_label), || {
-            self.build_marks(x_label, y_label)
+            self.build_marks(x_label, y_label).into()
         })
     }
 

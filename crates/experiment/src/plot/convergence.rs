@@ -4,7 +4,6 @@
 //! line, halving Δt quarters the error; where it bends away, the linear model
 //! has stopped being local.
 
-use std::cell::RefCell;
 use std::rc::Rc;
 
 use kinematics::DVec2;
@@ -16,6 +15,7 @@ use super::path::{PathSink, SvgPath};
 use super::{LegendEntry, Mark, PlotScene, PlotSpec, Swatch, Tag, px};
 use crate::analysis::{Analysis, Convergence};
 use crate::controls::ControlId;
+use crate::memo::{Memo, memoised};
 use crate::readouts::slope_text;
 
 /// The convergence plot.
@@ -53,25 +53,15 @@ const X_HIGH: i32 = 0;
 fn scene(analysis: &Analysis) -> Rc<PlotScene> {
     // The plot is a function of these three alone, none of which moves with q₁: a drag of the
     // shoulder gets the last scene back instead of a new one.
-    type Key = (Convergence, f64, f64);
     thread_local! {
-        static LAST: RefCell<Option<(Key, Rc<PlotScene>)>> = const { RefCell::new(None) };
+        static MEMO: Memo<(Convergence, f64, f64), Rc<PlotScene>> = const { Memo::new(Vec::new()) };
     }
     let key = (
         analysis.convergence,
         analysis.controls.get(ControlId::Duration),
         analysis.step.error,
     );
-    if let Some(scene) = LAST.with_borrow(|last| {
-        last.as_ref()
-            .filter(|(seen, _)| *seen == key)
-            .map(|(_, scene)| Rc::clone(scene))
-    }) {
-        return scene;
-    }
-    let scene = Rc::new(draw(analysis));
-    LAST.set(Some((key, Rc::clone(&scene))));
-    scene
+    memoised(&MEMO, key, || Rc::new(draw(analysis)))
 }
 
 fn draw(analysis: &Analysis) -> PlotScene {

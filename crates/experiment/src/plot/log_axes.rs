@@ -9,7 +9,8 @@ use kinematics::format::fixed;
 
 use super::axes::{INNER, LEFT, TOP};
 use super::path::{PathSink, SvgPath};
-use super::{Mark, MarkMemo, Tag, memoised, px};
+use super::{Mark, Tag, px};
+use crate::memo::{Memo, memoised};
 
 /// The most decades the y axis spans; the widget keeps this many labels.
 pub const MAX_Y_DECADES: usize = 12;
@@ -104,10 +105,10 @@ impl LogFrame {
     /// The frame, the decade grid, and the tick and axis labels.
     pub fn marks(&self, x_label: &'static str, y_label: &'static str) -> Rc<[Mark]> {
         thread_local! {
-            static MEMO: MarkMemo<(LogFrame, &'static str, &'static str)> = const { MarkMemo::new(Vec::new()) };
+            static MEMO: Memo<(LogFrame, &'static str, &'static str), Rc<[Mark]>> = const { Memo::new(Vec::new()) };
         }
         memoised(&MEMO, (*self, x_label, y_label), || {
-            self.build_marks(x_label, y_label)
+            self.build_marks(x_label, y_label).into()
         })
     }
 

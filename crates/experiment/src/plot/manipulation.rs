@@ -48,14 +48,15 @@ pub(crate) fn arm_marks(analysis: &Analysis, frame: &Frame) -> Vec<Mark> {
     let target = frame.to_px(manipulation.state.target());
     let gradient = manipulation.gradient.position_gradient;
 
-    let mut cross = super::path::SvgPath::default();
-    if gradient_on {
+    let cross = || {
         use super::path::PathSink;
+        let mut cross = super::path::SvgPath::default();
         cross.move_to(target - DVec2::new(TARGET_HALF, 0.0));
         cross.line_to(target + DVec2::new(TARGET_HALF, 0.0));
         cross.move_to(target - DVec2::new(0.0, TARGET_HALF));
         cross.line_to(target + DVec2::new(0.0, TARGET_HALF));
-    }
+        cross.0
+    };
     let mut marks = vec![
         Mark::new("reach-inner", Tag::Circle, "mark-reach").when(
             manipulation.inner_reach > 0.0,
@@ -71,7 +72,7 @@ pub(crate) fn arm_marks(analysis: &Analysis, frame: &Frame) -> Vec<Mark> {
                 .attr("r", px(TARGET_HALF * 0.75))
         }),
         Mark::new("target-cross", Tag::Path, "mark-target")
-            .when(gradient_on, |mark| mark.attr("d", cross.0)),
+            .when(gradient_on, |mark| mark.attr("d", cross())),
     ];
     marks.extend(arrow_marks(
         ["gradient-shaft", "gradient-head"],

@@ -218,33 +218,6 @@ pub(crate) fn point_row(label: &str, point: kinematics::DVec2) -> Vec<String> {
     vec![label.to_owned(), fixed(point.x, 3), fixed(point.y, 3)]
 }
 
-/// Recent results of a pure function that builds marks, kept per thread.
-pub(crate) type MarkMemo<K> = std::cell::RefCell<Vec<(K, Rc<[Mark]>)>>;
-
-/// `build()`, or what it returned for an equal `key` not long ago.
-///
-/// The axes of a plot depend only on its range, which stays put through most of a drag, yet
-/// formatting their grid and ticks is a third of an update's cost. Results are the same either
-/// way; only the work is skipped. Four entries cover a plot whose range flips back and forth.
-pub(crate) fn memoised<K: PartialEq + Copy + 'static>(
-    memo: &'static std::thread::LocalKey<MarkMemo<K>>,
-    key: K,
-    build: impl FnOnce() -> Vec<Mark>,
-) -> Rc<[Mark]> {
-    memo.with(|memo| {
-        if let Some((_, marks)) = memo.borrow().iter().find(|(seen, _)| *seen == key) {
-            return Rc::clone(marks);
-        }
-        let marks: Rc<[Mark]> = build().into();
-        let mut memo = memo.borrow_mut();
-        if memo.len() >= 4 {
-            memo.remove(0);
-        }
-        memo.push((key, Rc::clone(&marks)));
-        marks
-    })
-}
-
 /// A coordinate in SVG user units, two decimals (a hundredth of a pixel or so).
 pub(crate) fn px(value: f64) -> String {
     kinematics::format::fixed(value, 2)
