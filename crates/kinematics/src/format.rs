@@ -43,7 +43,12 @@ pub fn fixed(value: f64, decimals: u8) -> String {
 /// Appends `value` with `decimals` digits after the point to `out`.
 /// See [`fixed`] for the rules.
 pub fn write_fixed(out: &mut String, value: f64, decimals: u8) {
-    out.push_str(fixed_text(value, decimals).as_str());
+    let mut buffer = [0; FixedText::CAPACITY];
+    match write_digits(value, decimals, &mut buffer) {
+        // Only ASCII digits, the point and the sign are written, so this never falls back.
+        Ok(start) => out.push_str(std::str::from_utf8(&buffer[start..]).unwrap_or_default()),
+        Err(word) => out.push_str(word),
+    }
 }
 
 /// A number as [`fixed`] writes it, held inline rather than on the heap: the plots format
@@ -103,38 +108,55 @@ impl std::fmt::Debug for FixedText {
 /// assert_eq!(fixed_text(228.8, 2).as_str(), "228.80");
 /// ```
 pub fn fixed_text(value: f64, decimals: u8) -> FixedText {
+    let mut text = FixedText {
+        buffer: [0; FixedText::CAPACITY],
+        start: 0,
+    };
+    match write_digits(value, decimals, &mut text.buffer) {
+        Ok(start) => text.start = start as u8,
+        Err(word) => return FixedText::from_str(word),
+    }
+    text
+}
+
+/// Writes `value` with `decimals` digits after the point right-aligned into `buffer` and
+/// returns where it starts, or returns the word that stands for a value without digits.
+fn write_digits(
+    value: f64,
+    decimals: u8,
+    buffer: &mut [u8; FixedText::CAPACITY],
+) -> Result<usize, &'static str> {
     if value.is_nan() {
-        return FixedText::from_str("NaN");
+        return Err("NaN");
     }
     if value.is_infinite() {
-        return FixedText::from_str(if value > 0.0 { "∞" } else { "-∞" });
+        return Err(if value > 0.0 { "∞" } else { "-∞" });
     }
     if value.abs() >= LIMIT {
-        return FixedText::from_str(if value > 0.0 { "≥1e15" } else { "≤-1e15" });
+        return Err(if value > 0.0 { "≥1e15" } else { "≤-1e15" });
     }
-    let decimals = decimals.min(MAX_DECIMALS);
-    let scale = POWERS_OF_TEN[usize::from(decimals)];
+    let decimals = usize::from(decimals.min(MAX_DECIMALS));
+    let scale = POWERS_OF_TEN[decimals];
     // The whole part and the fraction are rounded separately: below 10¹⁵ the
     // whole part fits a u64 and the fraction is exact in f64, whereas
     // |value| · 10⁹ would overflow u64 for values as small as 2·10¹⁰.
     // Conversions rather than `f64::round`, a library call in WebAssembly (and,
-    // with `trunc`, on baseline x86-64); below 2⁵³ both ways are exact. Halves
-    // are judged after scaling, so 0.015 prints as 0.02, as a reader who typed
-    // it expects, though the nearest f64 lies just below 0.015.
+    // with `trunc`, on baseline x86-64); below 2⁵³ both ways are exact, and
+    // through i64, whose conversions are single instructions where u64's are not.
+    // Halves are judged after scaling, so 0.015 prints as 0.02, as a reader who
+    // typed it expects, though the nearest f64 lies just below 0.015.
     let magnitude = value.abs();
-    let mut whole = magnitude as u64;
-    let scaled = (magnitude - whole as f64) * scale as f64;
-    let mut fraction = scaled as u64;
-    if scaled - fraction as f64 >= 0.5 {
-        fraction += 1;
-    }
+    let whole_part = magnitude as i64;
+    let scaled = (magnitude - whole_part as f64) * scale as i64 as f64;
+    let truncated = scaled as i64;
+    let mut fraction = truncated as u64 + u64::from(scaled - truncated as f64 >= 0.5);
+    let mut whole = whole_part as u64;
     if fraction >= scale {
         whole += 1;
         fraction -= scale;
     }
     let negative = (whole != 0 || fraction != 0) && value < 0.0;
-    // Written right to left into the buffer.
-    let mut buffer = [0u8; FixedText::CAPACITY];
+    // Right to left: the decimals (with their leading zeros), the point, the whole part.
     let mut start = FixedText::CAPACITY;
     for _ in 0..decimals {
         let (rest, digit) = split_last_digit(fraction);
@@ -159,15 +181,13 @@ pub fn fixed_text(value: f64, decimals: u8) -> FixedText {
         start -= 1;
         buffer[start] = b'-';
     }
-    FixedText {
-        buffer,
-        start: start as u8,
-    }
+    Ok(start)
 }
 
 /// `number / 10` and its last decimal digit. Below 2³² by a multiply and a shift, which is exact
 /// there (0xCCCC_CCCD / 2³⁵ is 1/10 to within 2⁻³⁵): the module is built for size, and at that
 /// setting the compiler keeps a 64-bit division instruction per digit, tens of cycles each.
+#[inline(always)]
 fn split_last_digit(number: u64) -> (u64, u8) {
     let rest = if number <= u64::from(u32::MAX) {
         (number * 0xCCCC_CCCD) >> 35
@@ -187,6 +207,33 @@ pub fn pair(value: DVec2, decimals: u8) -> String {
     let mut out = String::with_capacity(48);
     write_pair(&mut out, value, decimals);
     out
+}
+
+/// A 2-vector as [`pair`] writes it, held inline: for a pair written into a longer text, which
+/// then needs no string of its own.
+///
+/// ```
+/// use kinematics::format::pair_text;
+/// let tip = pair_text(glam::DVec2::new(1.0, -0.25), 2);
+/// assert_eq!(format!("tip at {tip}"), "tip at (1.00, -0.25)");
+/// ```
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub struct PairText([FixedText; 2]);
+
+/// `value` as "(x, y)" with `decimals` digits each, inline. See [`pair`].
+pub fn pair_text(value: DVec2, decimals: u8) -> PairText {
+    PairText([fixed_text(value.x, decimals), fixed_text(value.y, decimals)])
+}
+
+impl std::fmt::Display for PairText {
+    fn fmt(&self, formatter: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let [x, y] = &self.0;
+        formatter.write_str("(")?;
+        formatter.write_str(x)?;
+        formatter.write_str(", ")?;
+        formatter.write_str(y)?;
+        formatter.write_str(")")
+    }
 }
 
 /// Appends "(x, y)" to `out`. See [`pair`].

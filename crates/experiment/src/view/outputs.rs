@@ -297,7 +297,7 @@ fn plot_values(plot: PlotKey, scene: &Rc<PlotScene>, out: &mut impl Outputs) {
         out.put(
             Slot::TableCell(plot, index as u16),
             Property::Text,
-            Some(cell),
+            Some(cell.as_str()),
         );
     }
 }

@@ -7,7 +7,7 @@
 use std::rc::Rc;
 
 use kinematics::DVec2;
-use kinematics::format::{fixed, pair};
+use kinematics::format::{fixed_text, pair_text};
 
 use super::axes::axes_marks;
 use super::path::{PathSink, SvgPath, arrow_marks};
@@ -202,12 +202,12 @@ pub(crate) fn scene(analysis: &Analysis) -> Rc<PlotScene> {
          origin, elbow at {elbow}, tip at {tip}. After {duration} s with the rates held, the \
          linear prediction is at {linear} and the exact step at {exact}, {error} m apart.",
         range = super::axes::range_text(&frame),
-        elbow = pair(analysis.elbow, 3),
-        tip = pair(analysis.tip, 3),
+        elbow = pair_text(analysis.elbow, 3),
+        tip = pair_text(analysis.tip, 3),
         duration = crate::view::readouts::duration_text(analysis),
-        linear = pair(step.linear, 3),
-        exact = pair(step.exact, 3),
-        error = fixed(step.error, 6),
+        linear = pair_text(step.linear, 3),
+        exact = pair_text(step.exact, 3),
+        error = fixed_text(step.error, 6),
     );
     if show_ellipse {
         let [sigma_major, sigma_minor] = ellipse.singular_values;
@@ -216,17 +216,17 @@ pub(crate) fn scene(analysis: &Analysis) -> Rc<PlotScene> {
             format!(
                 "The velocity ellipse at the tip has collapsed to a segment along {}: σ₁ = {} and \
                  σ₂ = 0 m/rad, so no rates move the tip across it.",
-                pair(ellipse.axes[0], 3),
-                fixed(sigma_major, 3),
+                pair_text(ellipse.axes[0], 3),
+                fixed_text(sigma_major, 3),
             )
         } else {
             format!(
                 "The velocity ellipse at the tip, J applied to every rate pair of length 1 rad/s \
                  and drawn over {} s, has semi-axes σ₁ = {} and σ₂ = {} m/rad, the longer along {}.",
-                fixed(ELLIPSE_SECONDS, 1),
-                fixed(sigma_major, 3),
-                fixed(sigma_minor, 3),
-                pair(ellipse.axes[0], 3),
+                fixed_text(ELLIPSE_SECONDS, 1),
+                fixed_text(sigma_major, 3),
+                fixed_text(sigma_minor, 3),
+                pair_text(ellipse.axes[0], 3),
             )
         });
     }
@@ -239,9 +239,9 @@ pub(crate) fn scene(analysis: &Analysis) -> Rc<PlotScene> {
             description.push_str(&format!(
                 " The arm is drawn {} s into the step, its tip at {} where the linear model \
                  says {}; the arm at the start is drawn faint.",
-                fixed(motion.time, 2),
-                pair(motion.pose.tip, 3),
-                pair(motion.linear, 3),
+                fixed_text(motion.time, 2),
+                pair_text(motion.pose.tip, 3),
+                pair_text(motion.linear, 3),
             ));
         }
     }
@@ -344,7 +344,7 @@ fn target_description(analysis: &Analysis) -> String {
     }
     format!(
         " The loss target is at {} and the position gradient at the tip is {}.",
-        pair(manipulation.state.target(), 3),
-        pair(manipulation.gradient.position_gradient, 3)
+        pair_text(manipulation.state.target(), 3),
+        pair_text(manipulation.gradient.position_gradient, 3)
     )
 }

@@ -4,7 +4,7 @@
 use std::rc::Rc;
 
 use kinematics::DVec2;
-use kinematics::format::fixed;
+use kinematics::format::{fixed, fixed_text};
 
 use super::{Mark, Tag, px};
 use crate::analysis::{Frame, INNER, MAX_TICKS};
@@ -55,8 +55,8 @@ pub(crate) fn range_text(frame: &Frame) -> String {
     let decimals = tick_decimals(frame.tick_step);
     format!(
         "{} to {}",
-        fixed(-frame.half_width, decimals),
-        fixed(frame.half_width, decimals)
+        fixed_text(-frame.half_width, decimals),
+        fixed_text(frame.half_width, decimals)
     )
 }
 

@@ -7,12 +7,12 @@
 use std::rc::Rc;
 
 use kinematics::DVec2;
-use kinematics::format::fixed;
+use kinematics::format::{fixed, fixed_text};
 use kinematics::{ErrorSample, LocalSlope};
 
 use super::log_axes::{log_axes_marks, power_of_ten, scientific, y_range_text};
 use super::path::{PathSink, SvgPath};
-use super::{LegendEntry, Mark, PlotScene, PlotSpec, Swatch, Tag, px};
+use super::{LegendEntry, Mark, PlotScene, PlotSpec, PlotText, Swatch, Tag, px};
 use crate::analysis::{Analysis, Convergence, DURATION_DECADES, LogFrame, log10_or};
 use crate::memo::{Memo, memoised};
 use crate::spec::PlotKey;
@@ -153,19 +153,19 @@ fn draw(input: &Input) -> PlotScene {
     ]);
 
     // The decades, then the current step, read off the same curve.
-    let mut table: Vec<Vec<String>> = [0.001, 0.01, 0.1, 1.0]
+    let mut table: Vec<Vec<PlotText>> = [0.001, 0.01, 0.1, 1.0]
         .iter()
         .map(|&at| {
             let nearest = samples
                 .iter()
                 .min_by(|a, b| (a.duration - at).abs().total_cmp(&(b.duration - at).abs()));
             let error = nearest.map_or(0.0, |sample| sample.error);
-            vec![fixed(at, 3), error_text(error)]
+            vec![fixed_text(at, 3).into(), error_text(error).into()]
         })
         .collect();
     table.push(vec![
-        format!("{duration_text} (current)"),
-        error_text(error),
+        format!("{duration_text} (current)").into(),
+        error_text(error).into(),
     ]);
     PlotScene {
         description: describe(input, has_curve, current_shown),

@@ -6,10 +6,12 @@
 use std::rc::Rc;
 
 use kinematics::DVec2;
-use kinematics::format::{fixed, pair};
+use kinematics::format::{fixed_text, pair_text};
 
 use super::path::{PathSink, SvgPath, arrow_marks};
-use super::{EXACT_ENTRY, LINEAR_ENTRY, LegendEntry, Mark, PlotScene, PlotSpec, Swatch, Tag, px};
+use super::{
+    EXACT_ENTRY, LINEAR_ENTRY, LegendEntry, Mark, PlotScene, PlotSpec, Swatch, Tag, decimal_row, px,
+};
 use crate::analysis::{Analysis, DETAIL_THRESHOLD, DetailFrame, INNER, LEFT, TOP};
 use crate::spec::PlotKey;
 use crate::state::ControlId;
@@ -210,7 +212,7 @@ pub(crate) fn scene(analysis: &Analysis) -> Rc<PlotScene> {
         Mark::new("magnification", Tag::Text, "plot-note plot-note-end").when(shown, |mark| {
             mark.attr("x", px(bottom_right.x - 6.0))
                 .attr("y", px(top_left.y + 16.0))
-                .with_text(format!("magnified ×{}", fixed(magnification, 0)))
+                .with_text(format!("magnified ×{}", fixed_text(magnification, 0)))
         }),
         Mark::new("note", Tag::Text, "plot-note plot-note-centre").when(!shown, |mark| {
             mark.attr("x", px(middle.x))
@@ -224,9 +226,7 @@ pub(crate) fn scene(analysis: &Analysis) -> Rc<PlotScene> {
         }),
     ]);
 
-    let row = |label: &'static str, point: DVec2| {
-        vec![label.to_owned(), fixed(point.x, 6), fixed(point.y, 6)]
-    };
+    let row = |label: &'static str, point: DVec2| decimal_row(label, point, 6);
     let table = vec![
         row("Current tip", analysis.tip),
         row("Linear prediction", step.linear),
@@ -294,14 +294,14 @@ fn describe(
             return format!(
                 "{opening}: with Δt = 0 s the step has not begun, so the linear prediction and \
                  the exact step both sit on the tip at {} and there is nothing to magnify.",
-                pair(analysis.tip, 3)
+                pair_text(analysis.tip, 3)
             );
         }
         Some(Nothing::NoRates) => {
             return format!(
                 "{opening}: both rates are zero, so the tip stays at {} and the linear \
                  prediction is exact; there is nothing to magnify.",
-                pair(analysis.tip, 3)
+                pair_text(analysis.tip, 3)
             );
         }
         Some(Nothing::TinyError) => {
@@ -309,8 +309,8 @@ fn describe(
                 "{opening}: the step error is {} µm, no more than 1 µm, so the linear prediction \
                  and the exact step at {} are one point at any useful magnification; there is \
                  nothing to magnify.",
-                fixed(step.error * 1e6, 3),
-                pair(step.exact, 3)
+                fixed_text(step.error * 1e6, 3),
+                pair_text(step.exact, 3)
             );
         }
         None => {}
@@ -322,11 +322,11 @@ fn describe(
          the step error, {error} ({metres} m); the scale bar is {bar}. The exact tip path comes \
          in as a solid curve{linear_path}.",
         width = round_length_text(frame.width),
-        times = fixed(magnification, 0),
-        linear = pair(step.linear, 3),
-        exact = pair(step.exact, 3),
+        times = fixed_text(magnification, 0),
+        linear = pair_text(step.linear, 3),
+        exact = pair_text(step.exact, 3),
         error = measured_text(step.error),
-        metres = fixed(step.error, 6),
+        metres = fixed_text(step.error, 6),
         bar = round_length_text(frame.scale_bar),
         linear_path = if analysis.tip.distance(step.linear) > 1e-12 {
             " and the linear path as a dashed line"
@@ -381,11 +381,11 @@ fn describe(
 /// to three below a metre (the readouts' six decimals of a metre), then metres.
 pub fn measured_text(metres: f64) -> String {
     if metres < 1e-3 {
-        format!("{} µm", fixed(metres * 1e6, 1))
+        format!("{} µm", fixed_text(metres * 1e6, 1))
     } else if metres < 1.0 {
-        format!("{} mm", fixed(metres * 1e3, 3))
+        format!("{} mm", fixed_text(metres * 1e3, 3))
     } else {
-        format!("{} m", fixed(metres, 3))
+        format!("{} m", fixed_text(metres, 3))
     }
 }
 
@@ -394,11 +394,11 @@ pub fn round_length_text(metres: f64) -> String {
     // The allowance keeps 1 mm, whose float may fall a hair short, in millimetres.
     let metres_up = metres * (1.0 + 1e-9);
     if metres_up < 1e-3 {
-        format!("{} µm", fixed(metres * 1e6, 0))
+        format!("{} µm", fixed_text(metres * 1e6, 0))
     } else if metres_up < 1.0 {
-        format!("{} mm", fixed(metres * 1e3, 0))
+        format!("{} mm", fixed_text(metres * 1e3, 0))
     } else {
-        format!("{} m", fixed(metres, 0))
+        format!("{} m", fixed_text(metres, 0))
     }
 }
 

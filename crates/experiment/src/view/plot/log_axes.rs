@@ -5,7 +5,7 @@
 use std::rc::Rc;
 
 use kinematics::DVec2;
-use kinematics::format::fixed;
+use kinematics::format::{fixed, fixed_text};
 
 use super::path::{PathSink, SvgPath};
 use super::{Mark, Tag, px};
@@ -180,7 +180,7 @@ pub(crate) fn scientific(value: f64, decimals: u8) -> String {
     let mut exponent = decade_at_or_below(value);
     let mut mantissa = value / 10f64.powi(exponent);
     // Rounding may carry the mantissa to 10.0.
-    if fixed(mantissa, decimals).starts_with("10") {
+    if fixed_text(mantissa, decimals).starts_with("10") {
         exponent += 1;
         mantissa /= 10.0;
     }
@@ -188,7 +188,7 @@ pub(crate) fn scientific(value: f64, decimals: u8) -> String {
         let places = (i32::from(decimals) - exponent).max(0) as u8;
         return fixed(value, places);
     }
-    format!("{} × {}", fixed(mantissa, decimals), power_of_ten(exponent))
+    format!("{} × {}", fixed_text(mantissa, decimals), power_of_ten(exponent))
 }
 
 #[cfg(test)]

@@ -64,57 +64,64 @@ impl Tag {
     }
 }
 
-/// The value of one of a mark's attributes. Coordinates are held inline, not on the heap: an
-/// update formats some hundreds of them, and most are only compared with the last update's.
+/// A text a plot shows: the value of one of a mark's attributes, or a cell of its data table.
+/// Numbers are held inline, not on the heap: an update formats some hundreds of them, and most
+/// are only compared with the last update's.
 #[derive(Clone, PartialEq)]
-pub enum AttrValue {
+pub enum PlotText {
     /// A constant, such as the 0 of a hidden mark's geometry.
     Static(&'static str),
     /// A number as [`px`] formats it.
     Number(FixedText),
-    /// Any other text: path data, point lists.
+    /// Any other text: path data, point lists, a cell with words around its number.
     Text(String),
 }
 
-impl AttrValue {
+impl PlotText {
     /// The attribute's text.
     pub fn as_str(&self) -> &str {
         match self {
-            AttrValue::Static(text) => text,
-            AttrValue::Number(number) => number.as_str(),
-            AttrValue::Text(text) => text,
+            PlotText::Static(text) => text,
+            PlotText::Number(number) => number.as_str(),
+            PlotText::Text(text) => text,
         }
     }
 }
 
-impl std::ops::Deref for AttrValue {
+impl std::ops::Deref for PlotText {
     type Target = str;
     fn deref(&self) -> &str {
         self.as_str()
     }
 }
 
-impl std::fmt::Debug for AttrValue {
+impl std::fmt::Display for PlotText {
+    fn fmt(&self, formatter: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        formatter.write_str(self.as_str())
+    }
+}
+
+impl std::fmt::Debug for PlotText {
     fn fmt(&self, formatter: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         std::fmt::Debug::fmt(self.as_str(), formatter)
     }
 }
 
-impl From<String> for AttrValue {
-    fn from(text: String) -> AttrValue {
-        AttrValue::Text(text)
+impl From<String> for PlotText {
+    fn from(text: String) -> PlotText {
+        PlotText::Text(text)
     }
 }
 
-impl From<FixedText> for AttrValue {
-    fn from(number: FixedText) -> AttrValue {
-        AttrValue::Number(number)
+impl From<FixedText> for PlotText {
+    fn from(number: FixedText) -> PlotText {
+        PlotText::Number(number)
     }
 }
 
-impl From<&'static str> for AttrValue {
-    fn from(text: &'static str) -> AttrValue {
-        AttrValue::Static(text)
+impl From<&'static str> for PlotText {
+    fn from(text: &'static str) -> PlotText {
+        PlotText::Static(text)
     }
 }
 
@@ -130,7 +137,7 @@ pub struct Mark {
     pub class: &'static str,
     /// Geometry attributes, in SVG user units. Numbers and the constant values of hidden marks
     /// cost no allocation of their own.
-    pub attrs: Vec<(&'static str, AttrValue)>,
+    pub attrs: Vec<(&'static str, PlotText)>,
     /// Text content (for [`Tag::Text`]), else empty.
     pub text: String,
     /// False when the mark has nothing to show (a zero vector, an unused tick).
@@ -152,7 +159,7 @@ impl Mark {
     }
 
     /// The mark with one more attribute.
-    pub fn attr(mut self, name: &'static str, value: impl Into<AttrValue>) -> Mark {
+    pub fn attr(mut self, name: &'static str, value: impl Into<PlotText>) -> Mark {
         self.attrs.push((name, value.into()));
         self
     }
@@ -187,7 +194,7 @@ impl Mark {
             } else {
                 "0"
             };
-            (name, AttrValue::Static(value))
+            (name, PlotText::Static(value))
         }));
         Mark {
             text: String::new(),
@@ -252,7 +259,7 @@ pub struct PlotScene {
     pub marks: Vec<Mark>,
     /// The plotted values as table rows, a header cell then one cell per
     /// column of [`PlotSpec::table_columns`]; always the same number of rows.
-    pub table: Vec<Vec<String>>,
+    pub table: Vec<Vec<PlotText>>,
 }
 
 impl PlotScene {
@@ -316,9 +323,22 @@ pub fn scene(plot: PlotKey, analysis: &Analysis) -> Rc<PlotScene> {
 }
 
 /// A table row for a point or vector: its name, then x and y to three decimals.
-pub(crate) fn point_row(label: &'static str, point: kinematics::DVec2) -> Vec<String> {
-    use kinematics::format::fixed;
-    vec![label.to_owned(), fixed(point.x, 3), fixed(point.y, 3)]
+pub(crate) fn point_row(label: &'static str, point: kinematics::DVec2) -> Vec<PlotText> {
+    decimal_row(label, point, 3)
+}
+
+/// A table row for a point: its name, then x and y to `decimals` decimals.
+pub(crate) fn decimal_row(
+    label: &'static str,
+    point: kinematics::DVec2,
+    decimals: u8,
+) -> Vec<PlotText> {
+    use kinematics::format::fixed_text;
+    vec![
+        label.into(),
+        fixed_text(point.x, decimals).into(),
+        fixed_text(point.y, decimals).into(),
+    ]
 }
 
 /// A vector is drawn unless both components read as 0.000.

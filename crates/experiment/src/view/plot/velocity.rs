@@ -5,7 +5,7 @@
 
 use std::rc::Rc;
 
-use kinematics::format::{fixed, pair};
+use kinematics::format::{fixed_text, pair_text};
 use kinematics::{DVec2, Singularity};
 
 use super::axes::axes_marks;
@@ -109,9 +109,9 @@ pub(crate) fn scene(analysis: &Analysis) -> Rc<PlotScene> {
 
     let describe = |vector: DVec2| {
         if is_drawn(vector) {
-            format!("{} m/s", pair(vector, 3))
+            format!("{} m/s", pair_text(vector, 3))
         } else {
-            format!("{} m/s (zero, no arrow)", pair(vector, 3))
+            format!("{} m/s (zero, no arrow)", pair_text(vector, 3))
         }
     };
     let mut description = format!(
@@ -122,14 +122,14 @@ pub(crate) fn scene(analysis: &Analysis) -> Rc<PlotScene> {
         shoulder = describe(vectors[0]),
         elbow = describe(vectors[1]),
         sum = describe(vectors[2]),
-        speed = fixed(analysis.velocity.length(), 3),
+        speed = fixed_text(analysis.velocity.length(), 3),
     );
     if let Some((null_rates, reachable)) = null_space {
         description.push_str(&format!(
             " At this singular pose every tip velocity lies on the dashed line along {}; the \
              null-space rates {} rad/s, and any multiple of them, give zero velocity.",
-            pair(reachable, 3),
-            pair(null_rates, 3),
+            pair_text(reachable, 3),
+            pair_text(null_rates, 3),
         ));
     }
     description.push_str(&request_description(analysis));
@@ -171,7 +171,7 @@ fn null_space_marks(frame: &Frame, null_space: Option<(DVec2, DVec2)>) -> [Mark;
         Mark::new("null-space-label", Tag::Text, "plot-note plot-note-end").when(shown, |mark| {
             mark.attr("x", px(corner.x - 6.0))
                 .attr("y", px(corner.y + 16.0))
-                .with_text(format!("Null space: q̇ ∝ {} rad/s", pair(null_rates, 3)))
+                .with_text(format!("Null space: q̇ ∝ {} rad/s", pair_text(null_rates, 3)))
         }),
         Mark::new("null-space-note", Tag::Text, "plot-note plot-note-end").when(shown, |mark| {
             mark.attr("x", px(corner.x - 6.0))
@@ -229,8 +229,8 @@ fn request_description(analysis: &Analysis) -> String {
     match analysis.manipulation.request {
         Some((asked, resolved)) => format!(
             " Requested velocity {} m/s; the part no rates can produce is {} m/s.",
-            pair(asked, 3),
-            pair(resolved.solution.unreachable_part, 3)
+            pair_text(asked, 3),
+            pair_text(resolved.solution.unreachable_part, 3)
         ),
         None => String::new(),
     }
