@@ -645,15 +645,18 @@ function detailPlot(s) {
     tiny: ['The step error is 1 µm or less:', 'linear and exact agree, nothing to magnify'],
   };
   const [note, noteDetail] = notes[nothing] ?? ['', ''];
+  // The first line of each direction, then relative moves of one spacing each.
   const grid = [];
+  const spacing = px(f.scaleBar * f.scale), inner = px(INNER);
   for (const axis of [0, 1]) {
     const first = Math.ceil((f.centre[axis] - f.width / 2) / f.scaleBar);
     const last = Math.floor((f.centre[axis] + f.width / 2) / f.scaleBar);
+    const world = f.centre.slice();
+    world[axis] = first * f.scaleBar;
+    const at = f.at(world);
     for (let index = first; index <= Math.min(last, first + 12); index += 1) {
-      const world = f.centre.slice();
-      world[axis] = index * f.scaleBar;
-      const at = f.at(world);
-      grid.push(axis === 0 ? seg([at[0], AREA[0][1]], [at[0], AREA[1][1]]) : seg([AREA[0][0], at[1]], [AREA[1][0], at[1]]));
+      if (axis === 0) grid.push(index === first ? `M${px(at[0])} ${px(AREA[0][1])}v${inner}` : `m${spacing} -${inner}v${inner}`);
+      else grid.push(index === first ? `M${px(AREA[0][0])} ${px(at[1])}h${inner}` : `m-${inner} -${spacing}h${inner}`);
     }
   }
   const linearPath = clipSegment(tip, linear);

@@ -51,6 +51,23 @@ pub fn write_fixed(out: &mut String, value: f64, decimals: u8) {
     }
 }
 
+/// Appends `value` with `decimals` digits after the point to a byte buffer: for a text built from
+/// many numbers, such as SVG path data, which is then checked as UTF-8 once rather than once per
+/// number. See [`fixed`] for the rules; what it appends is always whole UTF-8.
+///
+/// ```
+/// let mut path = b"M".to_vec();
+/// kinematics::format::write_fixed_bytes(&mut path, -1.5, 2);
+/// assert_eq!(path, b"M-1.50");
+/// ```
+pub fn write_fixed_bytes(out: &mut Vec<u8>, value: f64, decimals: u8) {
+    let mut buffer = [0; FixedText::CAPACITY];
+    match write_digits(value, decimals, &mut buffer) {
+        Ok(start) => out.extend_from_slice(&buffer[start..]),
+        Err(word) => out.extend_from_slice(word.as_bytes()),
+    }
+}
+
 /// A number as [`fixed`] writes it, held inline rather than on the heap: the plots format
 /// hundreds of coordinates per update, and most of them are kept only to be compared with the
 /// last update's and written into the page.

@@ -122,7 +122,7 @@ pub(crate) fn scene(analysis: &Analysis) -> Rc<PlotScene> {
             outline.arc_to(radii, rotation, start_tip + major_px);
             outline.close();
         }
-        outline.0
+        outline.into_string()
     };
     let exact_path = || {
         let mut path = SvgPath::with_points(motion.path.len());
@@ -134,7 +134,7 @@ pub(crate) fn scene(analysis: &Analysis) -> Rc<PlotScene> {
                 path.line_to(point);
             }
         }
-        path.0
+        path.into_string()
     };
 
     let axes = axes_marks(frame, "x (m)", "y (m)");
@@ -298,12 +298,12 @@ fn interaction_marks(analysis: &Analysis, frame: &Frame) -> Vec<Mark> {
     let gradient = manipulation.gradient.position_gradient;
 
     let cross = || {
-        let mut cross = SvgPath::default();
+        let mut cross = SvgPath::with_points(4);
         cross.move_to(target - DVec2::new(TARGET_HALF, 0.0));
         cross.line_to(target + DVec2::new(TARGET_HALF, 0.0));
         cross.move_to(target - DVec2::new(0.0, TARGET_HALF));
         cross.line_to(target + DVec2::new(0.0, TARGET_HALF));
-        cross.0
+        cross.into_string()
     };
     let mut marks = vec![
         Mark::new("reach-inner", Tag::Circle, "mark-reach").when(

@@ -86,8 +86,8 @@ fn build_marks(&(frame, x_label, y_label): &(Frame, &'static str, &'static str))
             .attr("y", px(high.y))
             .attr("width", px(INNER))
             .attr("height", px(INNER)),
-        Mark::new("grid", Tag::Path, "plot-grid").attr("d", grid.0),
-        Mark::new("axes", Tag::Path, "plot-axis").attr("d", axes.0),
+        Mark::new("grid", Tag::Path, "plot-grid").attr("d", grid.into_string()),
+        Mark::new("axes", Tag::Path, "plot-axis").attr("d", axes.into_string()),
     ];
     let decimals = tick_decimals(frame.tick_step);
     // With many ticks, every other one is labelled (always including 0) so

@@ -128,10 +128,10 @@ fn draw(input: &Input) -> PlotScene {
     let mut marks = Vec::new();
     marks.extend([
         Mark::new("reference", Tag::Path, "mark-reference")
-            .attr("d", reference.clone().unwrap_or_default().0)
+            .attr("d", reference.clone().unwrap_or_default().into_string())
             .shown(reference.is_some()),
         Mark::new("curve", Tag::Path, "mark-curve")
-            .attr("d", curve.0)
+            .attr("d", curve.into_string())
             .shown(has_curve),
         Mark::new("current", Tag::Circle, "mark-current")
             .attr("cx", px(current.x))

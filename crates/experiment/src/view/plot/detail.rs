@@ -138,7 +138,7 @@ pub(crate) fn scene(analysis: &Analysis) -> Rc<PlotScene> {
     let bar_left = DVec2::new(top_left.x + 12.0, bottom_right.y - 14.0);
     let bar_right = bar_left + DVec2::new(bar_px, 0.0);
     let scale_bar = || {
-        let mut bar = SvgPath::default();
+        let mut bar = SvgPath::with_points(6);
         let tick = DVec2::new(0.0, 4.0);
         bar.move_to(bar_left - tick);
         bar.line_to(bar_left + tick);
@@ -146,7 +146,7 @@ pub(crate) fn scene(analysis: &Analysis) -> Rc<PlotScene> {
         bar.line_to(bar_right);
         bar.move_to(bar_right - tick);
         bar.line_to(bar_right + tick);
-        bar.0
+        bar.into_string()
     };
     let magnification = frame.scale() / analysis.frames.arm.scale();
     let [note, note_detail] = note_lines(nothing);
@@ -403,30 +403,39 @@ pub fn round_length_text(metres: f64) -> String {
 }
 
 /// Grid lines at whole multiples of the scale bar, so they stay put in the world as the view
-/// moves.
+/// moves. The lines of each direction are evenly spaced, so after the first each is a relative
+/// move and a line of constant length: one number changes with the view per direction, not two
+/// per line.
 fn grid(frame: &DetailFrame) -> String {
     let half = frame.width / 2.0;
     let step = frame.scale_bar;
-    let (top_left, bottom_right) = area();
-    let mut grid = SvgPath::default();
+    let (top_left, _) = area();
+    let inner = px(INNER);
+    let spacing = px(step * frame.scale());
+    let mut grid = String::with_capacity(512);
     for axis in 0..2 {
-        let low = frame.centre[axis] - half;
-        let first = (low / step).ceil() as i64;
+        let first = ((frame.centre[axis] - half) / step).ceil() as i64;
         let last = ((frame.centre[axis] + half) / step).floor() as i64;
+        let mut world = frame.centre;
+        world[axis] = first as f64 * step;
+        let at = frame.to_px(world);
         for index in first..=last.min(first + 12) {
-            let mut world = frame.centre;
-            world[axis] = index as f64 * step;
-            let at = frame.to_px(world);
-            if axis == 0 {
-                grid.move_to(DVec2::new(at.x, top_left.y));
-                grid.line_to(DVec2::new(at.x, bottom_right.y));
-            } else {
-                grid.move_to(DVec2::new(top_left.x, at.y));
-                grid.line_to(DVec2::new(bottom_right.x, at.y));
+            if !grid.is_empty() {
+                grid.push(' ');
+            }
+            // Up the page as the world's y grows, so the next horizontal line is higher.
+            let pieces: [&str; 6] = match (axis, index == first) {
+                (0, true) => ["M", &px(at.x), " ", &px(top_left.y), "v", &inner],
+                (0, false) => ["m", &spacing, " -", &inner, "v", &inner],
+                (_, true) => ["M", &px(top_left.x), " ", &px(at.y), "h", &inner],
+                (_, false) => ["m-", &inner, " -", &spacing, "h", &inner],
+            };
+            for piece in pieces {
+                grid.push_str(piece);
             }
         }
     }
-    grid.0
+    grid
 }
 
 /// True when `point` lies in the plot area, at least `margin` inside its edges.
@@ -514,7 +523,7 @@ fn clipped_polyline(points: &[DVec2]) -> String {
             None => pen = None,
         }
     }
-    path.0
+    path.into_string()
 }
 
 fn line(shown: bool, key: &'static str, class: &'static str, ends: Option<(DVec2, DVec2)>) -> Mark {

@@ -72,7 +72,7 @@ fn build_marks(&(frame, x_label, y_label): &(LogFrame, &'static str, &'static st
             .attr("y", px(top_left.y))
             .attr("width", px(INNER))
             .attr("height", px(INNER)),
-        Mark::new("grid", Tag::Path, "plot-grid").attr("d", grid.0),
+        Mark::new("grid", Tag::Path, "plot-grid").attr("d", grid.into_string()),
     ];
     for (index, key) in X_TICK_KEYS.into_iter().enumerate() {
         let decade = frame.x_low + index as i32;

@@ -2,7 +2,7 @@
 //! path string, a polygon's point list, or anything else that takes points.
 
 use kinematics::DVec2;
-use kinematics::format::write_fixed;
+use kinematics::format::write_fixed_bytes;
 
 use super::{Mark, Tag, px};
 
@@ -16,61 +16,80 @@ pub trait PathSink {
     fn close(&mut self);
 }
 
-/// An SVG `d` attribute, coordinates to two decimals.
+/// An SVG `d` attribute, coordinates to two decimals. Built as bytes and checked as UTF-8 once,
+/// when taken as text: a path holds dozens of numbers.
 #[derive(Clone, Debug, Default, PartialEq)]
-pub struct SvgPath(pub String);
+pub struct SvgPath(Vec<u8>);
 
 impl SvgPath {
-    fn command(&mut self, letter: char, point: DVec2) {
+    fn command(&mut self, letter: u8, point: DVec2) {
         if !self.0.is_empty() {
-            self.0.push(' ');
+            self.0.push(b' ');
         }
         self.0.push(letter);
-        write_fixed(&mut self.0, point.x, 2);
-        self.0.push(' ');
-        write_fixed(&mut self.0, point.y, 2);
+        write_fixed_bytes(&mut self.0, point.x, 2);
+        self.0.push(b' ');
+        write_fixed_bytes(&mut self.0, point.y, 2);
     }
+
+    /// The path data.
+    pub fn into_string(self) -> String {
+        text(self.0)
+    }
+}
+
+/// Bytes that only ever receive whole UTF-8 texts, as text.
+fn text(bytes: Vec<u8>) -> String {
+    String::from_utf8(bytes).unwrap_or_default()
 }
 
 impl SvgPath {
     /// An empty path with room for `points` points, so a long curve is not copied as it grows.
     pub fn with_points(points: usize) -> SvgPath {
-        SvgPath(String::with_capacity(points * 16))
+        SvgPath(Vec::with_capacity(points * 16))
     }
 
     /// An elliptical arc to `to` with semi-axes `radii`, the first turned by `rotation`
     /// degrees, swept clockwise on screen along the shorter way round.
     pub fn arc_to(&mut self, radii: DVec2, rotation: f64, to: DVec2) {
-        self.0.push_str(" A");
-        write_fixed(&mut self.0, radii.x, 2);
-        self.0.push(' ');
-        write_fixed(&mut self.0, radii.y, 2);
-        self.0.push(' ');
-        write_fixed(&mut self.0, rotation, 2);
-        self.0.push_str(" 0 1 ");
-        write_fixed(&mut self.0, to.x, 2);
-        self.0.push(' ');
-        write_fixed(&mut self.0, to.y, 2);
+        self.0.extend_from_slice(b" A");
+        write_fixed_bytes(&mut self.0, radii.x, 2);
+        self.0.push(b' ');
+        write_fixed_bytes(&mut self.0, radii.y, 2);
+        self.0.push(b' ');
+        write_fixed_bytes(&mut self.0, rotation, 2);
+        self.0.extend_from_slice(b" 0 1 ");
+        write_fixed_bytes(&mut self.0, to.x, 2);
+        self.0.push(b' ');
+        write_fixed_bytes(&mut self.0, to.y, 2);
     }
 }
 
 impl PathSink for SvgPath {
     fn move_to(&mut self, point: DVec2) {
-        self.command('M', point);
+        self.command(b'M', point);
     }
 
     fn line_to(&mut self, point: DVec2) {
-        self.command('L', point);
+        self.command(b'L', point);
     }
 
     fn close(&mut self) {
-        self.0.push_str(" Z");
+        self.0.extend_from_slice(b" Z");
     }
 }
 
-/// A `<polygon>` `points` attribute: "x,y x,y …"; outlines are implicitly closed.
+/// A `<polygon>` `points` attribute: "x,y x,y …"; outlines are implicitly closed. Built as bytes,
+/// like [`SvgPath`].
 #[derive(Clone, Debug, Default, PartialEq)]
-pub struct PointList(pub String);
+pub struct PointList(Vec<u8>);
+
+impl PointList {
+    /// The point list.
+    pub fn into_string(self) -> String {
+        text(self.0)
+    }
+}
 
 impl PathSink for PointList {
     fn move_to(&mut self, point: DVec2) {
@@ -79,11 +98,11 @@ impl PathSink for PointList {
 
     fn line_to(&mut self, point: DVec2) {
         if !self.0.is_empty() {
-            self.0.push(' ');
+            self.0.push(b' ');
         }
-        write_fixed(&mut self.0, point.x, 2);
-        self.0.push(',');
-        write_fixed(&mut self.0, point.y, 2);
+        write_fixed_bytes(&mut self.0, point.x, 2);
+        self.0.push(b',');
+        write_fixed_bytes(&mut self.0, point.y, 2);
     }
 
     fn close(&mut self) {}
@@ -122,6 +141,8 @@ pub(crate) fn arrow_marks(
 ) -> [Mark; 2] {
     let mut head = PointList::default();
     let shaft_end = if shown {
+        // Three points of up to eight characters each and their separators, grown once.
+        head.0.reserve(3 * 18);
         arrow_head(from, to, &mut head)
     } else {
         from
@@ -133,6 +154,6 @@ pub(crate) fn arrow_marks(
                 .attr("x2", px(shaft_end.x))
                 .attr("y2", px(shaft_end.y))
         }),
-        Mark::new(keys[1], Tag::Polygon, class).when(shown, |mark| mark.attr("points", head.0)),
+        Mark::new(keys[1], Tag::Polygon, class).when(shown, |mark| mark.attr("points", head.into_string())),
     ]
 }
