@@ -201,6 +201,14 @@ fn link_directions(q: Angles) -> (DVec2, DVec2) {
     (upper, fore)
 }
 
+/// The elbow and the tip, from one evaluation of the links' directions: half the trigonometry
+/// of [`elbow_position`] and [`tip_position`] called one after the other, with the same results.
+pub fn joint_positions(arm: &Arm, q: Angles) -> (DVec2, DVec2) {
+    let (upper, fore) = link_directions(q);
+    let elbow = upper * arm.upper_len;
+    (elbow, elbow + fore * arm.fore_len)
+}
+
 /// The elbow, L₁(cos q₁, sin q₁), in metres.
 pub fn elbow_position(arm: &Arm, q: Angles) -> DVec2 {
     link_directions(q).0 * arm.upper_len

@@ -37,8 +37,8 @@ mod singularity;
 mod step;
 
 pub use arm::{
-    Angles, Arm, Contributions, JointRates, contributions, elbow_position, jacobian, tip_position,
-    tip_speed, tip_velocity,
+    Angles, Arm, Contributions, JointRates, contributions, elbow_position, jacobian,
+    joint_positions, tip_position, tip_speed, tip_velocity,
 };
 pub use convergence::{
     ERROR_FLOOR_PER_REACH, ErrorSample, LocalSlope, error_floor, local_slope, step_errors,

@@ -4,7 +4,7 @@
 
 use glam::DVec2;
 
-use crate::arm::{Angles, Arm, JointRates, elbow_position, tip_position};
+use crate::arm::{Angles, Arm, JointRates, joint_positions, tip_position};
 use crate::error::{InputError, Quantity, require_finite};
 
 /// The most points [`tip_path`] returns, so a careless count cannot ask for
@@ -31,11 +31,8 @@ pub fn pose_at(arm: &Arm, q: Angles, rates: JointRates, time: f64) -> Result<Pos
         return Err(InputError::NegativeDuration { value: time });
     }
     let angles = q.moved_by(rates.to_vec() * time)?;
-    Ok(Pose {
-        angles,
-        elbow: elbow_position(arm, angles),
-        tip: tip_position(arm, angles),
-    })
+    let (elbow, tip) = joint_positions(arm, angles);
+    Ok(Pose { angles, elbow, tip })
 }
 
 /// `count` tip positions at evenly spaced times from 0 to `duration`, both

@@ -9,7 +9,7 @@ use std::f64::consts::{FRAC_PI_2, PI};
 use kinematics::format::{fixed, pair};
 use kinematics::{
     Angles, Arm, DMat2, DVec2, InputError, JointRates, Quantity, contributions, elbow_position,
-    jacobian, tip_position, tip_speed, tip_velocity,
+    jacobian, joint_positions, tip_position, tip_speed, tip_velocity,
 };
 use support::{
     LENGTHS, angle_samples, arms, assert_close, default_angles, default_rates,
@@ -24,6 +24,17 @@ fn default_tip_is_at_one_one() {
     assert_close!(tip, DVec2::new(1.0, 1.0), 1e-15);
     assert_eq!(pair(tip, 6), "(1.000000, 1.000000)");
     assert_eq!(pair(tip, 3), "(1.000, 1.000)");
+}
+
+#[test]
+fn joint_positions_are_the_elbow_and_the_tip_to_the_last_bit() {
+    for arm in arms() {
+        for q in angle_samples() {
+            let (elbow, tip) = joint_positions(&arm, q);
+            assert_eq!(elbow, elbow_position(&arm, q), "{q:?}");
+            assert_eq!(tip, tip_position(&arm, q), "{q:?}");
+        }
+    }
 }
 
 #[test]

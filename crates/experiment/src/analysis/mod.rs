@@ -9,8 +9,8 @@ mod manipulation;
 
 use kinematics::{
     Angles, Arm, Contributions, DMat2, DVec2, ErrorSample, FiniteStep, InputError, JointRates,
-    LocalSlope, Pose, Singularity, VelocityEllipse, contributions, elbow_position, error_floor,
-    finite_step, jacobian, local_slope, pose_at, singularity, tip_position, velocity_ellipse,
+    LocalSlope, Pose, Singularity, VelocityEllipse, contributions, error_floor, finite_step,
+    jacobian, joint_positions, local_slope, pose_at, singularity, tip_position, velocity_ellipse,
 };
 
 pub use figures::{Contributions as FigureContributions, Figures};
@@ -154,8 +154,7 @@ pub fn analyse_with(controls: &Controls, options: &ViewOptions) -> Result<Analys
     )?;
     let duration = controls.get(ControlId::Duration);
     let contributions = contributions(&arm, angles, rates);
-    let elbow = elbow_position(&arm, angles);
-    let tip = tip_position(&arm, angles);
+    let (elbow, tip) = joint_positions(&arm, angles);
     let velocity = contributions.total();
     let ellipse = velocity_ellipse(&arm, angles);
     let step = finite_step(&arm, angles, rates, duration)?;
@@ -321,7 +320,9 @@ fn motion(
     for (index, point) in path.iter_mut().enumerate() {
         // At the last index the factor is exactly 1, so the path ends on the
         // exact step bit for bit.
-        *point = pose_at(arm, angles, rates, duration * (index as f64 / last))?.tip;
+        // The tip alone, as `pose_at` would place it, without the elbow it also works out.
+        let time = duration * (index as f64 / last);
+        *point = tip_position(arm, angles.moved_by(rates.to_vec() * time)?);
     }
     Ok(Motion {
         time,

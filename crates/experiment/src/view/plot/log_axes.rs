@@ -188,7 +188,11 @@ pub(crate) fn scientific(value: f64, decimals: u8) -> String {
         let places = (i32::from(decimals) - exponent).max(0) as u8;
         return fixed(value, places);
     }
-    format!("{} × {}", fixed_text(mantissa, decimals), power_of_ten(exponent))
+    format!(
+        "{} × {}",
+        fixed_text(mantissa, decimals),
+        power_of_ten(exponent)
+    )
 }
 
 #[cfg(test)]

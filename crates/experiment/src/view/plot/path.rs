@@ -154,6 +154,7 @@ pub(crate) fn arrow_marks(
                 .attr("x2", px(shaft_end.x))
                 .attr("y2", px(shaft_end.y))
         }),
-        Mark::new(keys[1], Tag::Polygon, class).when(shown, |mark| mark.attr("points", head.into_string())),
+        Mark::new(keys[1], Tag::Polygon, class)
+            .when(shown, |mark| mark.attr("points", head.into_string())),
     ]
 }

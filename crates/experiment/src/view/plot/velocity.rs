@@ -171,7 +171,10 @@ fn null_space_marks(frame: &Frame, null_space: Option<(DVec2, DVec2)>) -> [Mark;
         Mark::new("null-space-label", Tag::Text, "plot-note plot-note-end").when(shown, |mark| {
             mark.attr("x", px(corner.x - 6.0))
                 .attr("y", px(corner.y + 16.0))
-                .with_text(format!("Null space: q̇ ∝ {} rad/s", pair_text(null_rates, 3)))
+                .with_text(format!(
+                    "Null space: q̇ ∝ {} rad/s",
+                    pair_text(null_rates, 3)
+                ))
         }),
         Mark::new("null-space-note", Tag::Text, "plot-note plot-note-end").when(shown, |mark| {
             mark.attr("x", px(corner.x - 6.0))
