@@ -138,7 +138,8 @@ pub(crate) fn scene(analysis: &Analysis) -> Rc<PlotScene> {
     };
 
     let axes = axes_marks(frame, "x (m)", "y (m)");
-    let mut marks = Vec::new();
+    // Room for every mark up front: the list is extended in parts, and marks are large.
+    let mut marks = Vec::with_capacity(MARKS);
     marks.extend([
         Mark::new("reach", Tag::Circle, "mark-reach")
             .attr("cx", px(shoulder.x))

@@ -160,7 +160,9 @@ pub(crate) fn scene(analysis: &Analysis) -> Rc<PlotScene> {
         Mark::new("grid", Tag::Path, "plot-grid").when(shown, |mark| mark.attr("d", grid(&frame))),
     ]
     .into();
-    let mut marks = vec![
+    // Room for every mark up front: the list is extended in parts, and marks are large.
+    let mut marks = Vec::with_capacity(MARKS);
+    marks.extend([
         Mark::new("path-exact", Tag::Path, "mark-path-exact")
             .when(shown, |mark| mark.attr("d", exact_path())),
         line(
@@ -182,7 +184,7 @@ pub(crate) fn scene(analysis: &Analysis) -> Rc<PlotScene> {
                 .attr("y", px(gap_label_at.y))
                 .with_text(format!("error {}", measured_text(step.error)))
         }),
-    ];
+    ]);
     marks.extend(arrow_marks(
         ["pointer-shaft", "pointer-head"],
         "mark-pointer",

@@ -68,7 +68,8 @@ pub(crate) fn scene(analysis: &Analysis) -> Rc<PlotScene> {
     let frame = analysis.frames.velocity;
 
     let axes = axes_marks(frame, "vₓ (m/s)", "vᵧ (m/s)");
-    let mut marks = Vec::new();
+    // Room for every mark up front: the list is extended in parts, and marks are large.
+    let mut marks = Vec::with_capacity(MARKS);
     let null_space = match analysis.singularity {
         Singularity::RankOne {
             null_rates,
@@ -207,7 +208,7 @@ fn request_marks(analysis: &Analysis, frame: &Frame) -> Vec<Mark> {
     };
     let asked_px = frame.to_px(asked);
     let gap = asked - analysis.velocity;
-    let mut marks = Vec::new();
+    let mut marks = Vec::with_capacity(3);
     marks.extend(arrow_marks(
         ["request-shaft", "request-head"],
         "mark-request",
