@@ -259,7 +259,7 @@ fn panel(html: &mut Html<'_>) {
         Slot::Controls,
     );
     html.out
-        .push_str("<legend>Joint angles, rates and step</legend>");
+        .push_str("<legend>Angles, rates and step</legend>");
     for (id, spec) in ControlId::ALL.into_iter().zip(&CONTROLS) {
         let key = spec.key.name();
         number_inputs(
