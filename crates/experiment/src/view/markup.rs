@@ -258,8 +258,7 @@ fn panel(html: &mut Html<'_>) {
         "class=\"controls\" part=\"controls\"",
         Slot::Controls,
     );
-    html.out
-        .push_str("<legend>Angles, rates and step</legend>");
+    html.out.push_str("<legend>Angles, rates and step</legend>");
     for (id, spec) in ControlId::ALL.into_iter().zip(&CONTROLS) {
         let key = spec.key.name();
         number_inputs(
