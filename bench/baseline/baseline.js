@@ -400,15 +400,19 @@ function armPlot(s, fraction) {
     mark('path', 'mark-target', 'target-cross', [['d', cross]], false),
     ...arrow('mark-gradient', ['gradient-shaft', 'gradient-head'], f.at(s.tip), f.at(s.tip), false),
   );
-  let description = `Arm and step positions in metres, axes from ${f.range} on both x and y. Shoulder at the origin, elbow at ${pair(s.elbow, 3)}, tip at ${pair(s.tip, 3)}. After ${fixed(s.values[4], 2)} s with the rates held, the linear prediction is at ${pair(st.linear, 3)} and the exact step at ${pair(st.exact, 3)}, ${fixed(st.error, 6)} m apart.`;
-  description += degenerate
-    ? ` The velocity ellipse at the tip has collapsed to a segment along ${pair(el.axes[0], 3)}: σ₁ = ${fixed(el.values[0], 3)} and σ₂ = 0 m/rad, so no rates move the tip across it.`
-    : ` The velocity ellipse at the tip, J applied to every rate pair of length 1 rad/s and drawn over ${fixed(ELLIPSE_SECONDS, 1)} s, has semi-axes σ₁ = ${fixed(el.values[0], 3)} and σ₂ = ${fixed(el.values[1], 3)} m/rad, the longer along ${pair(el.axes[0], 3)}.`;
-  description += ' The exact tip path runs from the tip to the exact step beside the straight dashed path of the linear prediction.';
   const table = [['Shoulder', [0, 0]], ['Elbow', s.elbow], ['Current tip', s.tip], ['Linear prediction', st.linear], ['Exact step', st.exact]];
-  if (moved) {
-    description += ` The arm is drawn ${fixed(s.time, 2)} s into the step, its tip at ${pair(s.tipNow, 3)} where the linear model says ${pair(s.linearNow, 3)}; the arm at the start is drawn faint.`;
-  }
+  // Written once a change has settled, as the widget does.
+  const description = () => {
+    let text = `Arm and step positions in metres, axes from ${f.range} on both x and y. Shoulder at the origin, elbow at ${pair(s.elbow, 3)}, tip at ${pair(s.tip, 3)}. After ${fixed(s.values[4], 2)} s with the rates held, the linear prediction is at ${pair(st.linear, 3)} and the exact step at ${pair(st.exact, 3)}, ${fixed(st.error, 6)} m apart.`;
+    text += degenerate
+      ? ` The velocity ellipse at the tip has collapsed to a segment along ${pair(el.axes[0], 3)}: σ₁ = ${fixed(el.values[0], 3)} and σ₂ = 0 m/rad, so no rates move the tip across it.`
+      : ` The velocity ellipse at the tip, J applied to every rate pair of length 1 rad/s and drawn over ${fixed(ELLIPSE_SECONDS, 1)} s, has semi-axes σ₁ = ${fixed(el.values[0], 3)} and σ₂ = ${fixed(el.values[1], 3)} m/rad, the longer along ${pair(el.axes[0], 3)}.`;
+    text += ' The exact tip path runs from the tip to the exact step beside the straight dashed path of the linear prediction.';
+    if (moved) {
+      text += ` The arm is drawn ${fixed(s.time, 2)} s into the step, its tip at ${pair(s.tipNow, 3)} where the linear model says ${pair(s.linearNow, 3)}; the arm at the start is drawn faint.`;
+    }
+    return text;
+  };
   return [description, marks, table.map(pointRow)];
 }
 
@@ -434,11 +438,15 @@ function velocityPlot(s) {
     circle('mark-origin', 'origin', origin, 2.5),
   );
   const describe = (v) => (drawn(v) ? `${pair(v, 3)} m/s` : `${pair(v, 3)} m/s (zero, no arrow)`);
-  let description = `Velocity contributions in metres per second, axes from ${f.range} on both vₓ and vᵧ. Shoulder contribution ${describe(vectors[0])}, elbow contribution ${describe(vectors[1])}, their sum, the tip velocity, ${describe(vectors[2])}; speed ${fixed(len(s.velocity), 3)} m/s.`;
   const table = [['Shoulder contribution', vectors[0]], ['Elbow contribution', vectors[1]], ['Sum: tip velocity', vectors[2]]];
-  if (nullSpace) {
-    description += ` At this singular pose every tip velocity lies on the dashed line along ${pair(nullSpace.reachable, 3)}; the null-space rates ${pair(nullSpace.nullRates, 3)} rad/s, and any multiple of them, give zero velocity.`;
-  }
+  // Written once a change has settled, as the widget does.
+  const description = () => {
+    let text = `Velocity contributions in metres per second, axes from ${f.range} on both vₓ and vᵧ. Shoulder contribution ${describe(vectors[0])}, elbow contribution ${describe(vectors[1])}, their sum, the tip velocity, ${describe(vectors[2])}; speed ${fixed(len(s.velocity), 3)} m/s.`;
+    if (nullSpace) {
+      text += ` At this singular pose every tip velocity lies on the dashed line along ${pair(nullSpace.reachable, 3)}; the null-space rates ${pair(nullSpace.nullRates, 3)} rad/s, and any multiple of them, give zero velocity.`;
+    }
+    return text;
+  };
   return [description, marks, table.map(pointRow)];
 }
 
@@ -513,24 +521,28 @@ function convergencePlot(s) {
     return [fixed(at, 3), errorText(nearest[1])];
   });
   table.push([`${fixed(dt, 2)} (current)`, errorText(error)]);
-  const axes = `Step error against step duration on log-log axes: Δt from 0.001 to 1 s, error from ${powerOfTen(f.yLow)} to ${powerOfTen(f.yHigh)} m.`;
-  if (!hasCurve) {
-    const why = s.slope === 'none: rates are zero'
-      ? 'Both rates are zero, so the joints do not move and the error is zero at every Δt; there is no curve to draw.'
-      : `The joints move, but the linear prediction stays within ${powerOfTen(-12)} m of the exact step at every Δt, so there is no curve to draw.`;
-    return [`${axes} ${why}`, marks, table];
-  }
-  const span = `The error grows from ${errorText(s.samples[0][1])} m at 0.001 s to ${errorText(s.samples[30][1])} m at 1 s.`;
-  let currentText;
-  if (currentShown) {
-    const slope = s.slopeValue !== undefined && s.slopeValue !== null
-      ? `the local slope is ${s.slope}; at a slope of 2, halving Δt quarters the error`
-      : `the local slope is ${s.slope}`;
-    currentText = `At the current Δt = ${fixed(dt, 2)} s the error is ${errorText(error)} m and ${slope}. A wide band of slope 2 passes through the current point.`;
-  } else {
-    currentText = `The current Δt = ${fixed(dt, 2)} s is off the axis, so no point is marked; the band of slope 2 starts from the curve at 0.001 s.`;
-  }
-  return [`${axes} ${span} ${currentText}`, marks, table];
+  // Written once a change has settled, as the widget does.
+  const description = () => {
+    const axes = `Step error against step duration on log-log axes: Δt from 0.001 to 1 s, error from ${powerOfTen(f.yLow)} to ${powerOfTen(f.yHigh)} m.`;
+    if (!hasCurve) {
+      const why = s.slope === 'none: rates are zero'
+        ? 'Both rates are zero, so the joints do not move and the error is zero at every Δt; there is no curve to draw.'
+        : `The joints move, but the linear prediction stays within ${powerOfTen(-12)} m of the exact step at every Δt, so there is no curve to draw.`;
+      return `${axes} ${why}`;
+    }
+    const span = `The error grows from ${errorText(s.samples[0][1])} m at 0.001 s to ${errorText(s.samples[30][1])} m at 1 s.`;
+    let currentText;
+    if (currentShown) {
+      const slope = s.slopeValue !== undefined && s.slopeValue !== null
+        ? `the local slope is ${s.slope}; at a slope of 2, halving Δt quarters the error`
+        : `the local slope is ${s.slope}`;
+      currentText = `At the current Δt = ${fixed(dt, 2)} s the error is ${errorText(error)} m and ${slope}. A wide band of slope 2 passes through the current point.`;
+    } else {
+      currentText = `The current Δt = ${fixed(dt, 2)} s is off the axis, so no point is marked; the band of slope 2 starts from the curve at 0.001 s.`;
+    }
+    return `${axes} ${span} ${currentText}`;
+  };
+  return [description, marks, table];
 }
 
 // The close-up of the step's end, as the widget's `view::plot::detail` draws it.
@@ -680,32 +692,36 @@ function detailPlot(s) {
   ];
   const table = [['Current tip', s.tip], ['Linear prediction', st.linear], ['Exact step', st.exact], ['Centre of the close-up', f.centre]]
     .map(([label, p]) => [label, fixed(p[0], 6), fixed(p[1], 6)]);
-  const opening = 'Close-up of the end of the step';
-  let description;
-  if (nothing === 'step') {
-    description = `${opening}: with Δt = 0 s the step has not begun, so the linear prediction and the exact step both sit on the tip at ${pair(s.tip, 3)} and there is nothing to magnify.`;
-  } else if (nothing === 'rates') {
-    description = `${opening}: both rates are zero, so the tip stays at ${pair(s.tip, 3)} and the linear prediction is exact; there is nothing to magnify.`;
-  } else if (nothing === 'tiny') {
-    description = `${opening}: the step error is ${fixed(st.error * 1e6, 3)} µm, no more than 1 µm, so the linear prediction and the exact step at ${pair(st.exact, 3)} are one point at any useful magnification; there is nothing to magnify.`;
-  } else {
-    description = `${opening}, ${roundLengthText(f.width)} across and ${fixed(magnification, 0)} times the arm plot's scale, centred between the linear prediction at ${pair(st.linear, 3)} and the exact step at ${pair(st.exact, 3)}. The gap between them is the step error, ${measuredText(st.error)} (${fixed(st.error, 6)} m); the scale bar is ${roundLengthText(f.scaleBar)}. The exact tip path comes in as a solid curve${moves ? ' and the linear path as a dashed line' : ''}.`;
-    const linearMove = len(sub(s.tip, st.linear));
-    const toExact = len(sub(s.tip, st.exact));
-    if (linearMove <= 1e-12) {
-      description += ` The tip starts with zero velocity, so the linear prediction is the current tip itself; the exact step still moves it ${measuredText(toExact)}.`;
-    } else if (linearMove < st.error / 4) {
-      description += ` The tip starts almost at rest: the linear prediction is only ${measuredText(linearMove)} from it, less than a quarter of the error, while the exact step moves it ${measuredText(toExact)}.`;
-    } else if (toExact < st.error / 4) {
-      description += ` The exact step comes back almost to where the tip started, ${measuredText(toExact)} from it and less than a quarter of the error, while the linear prediction runs on.`;
-    } else if (tipInside) {
-      description += ` The current tip, where the step starts, is inside the close-up, ${measuredText(toExact)} from the exact step.`;
+  // Written once a change has settled, as the widget does.
+  const description = () => {
+    const opening = 'Close-up of the end of the step';
+    let text;
+    if (nothing === 'step') {
+      text = `${opening}: with Δt = 0 s the step has not begun, so the linear prediction and the exact step both sit on the tip at ${pair(s.tip, 3)} and there is nothing to magnify.`;
+    } else if (nothing === 'rates') {
+      text = `${opening}: both rates are zero, so the tip stays at ${pair(s.tip, 3)} and the linear prediction is exact; there is nothing to magnify.`;
+    } else if (nothing === 'tiny') {
+      text = `${opening}: the step error is ${fixed(st.error * 1e6, 3)} µm, no more than 1 µm, so the linear prediction and the exact step at ${pair(st.exact, 3)} are one point at any useful magnification; there is nothing to magnify.`;
     } else {
-      description += ` The current tip, where the step starts, is ${measuredText(toExact)} away, outside the close-up; an arrow at the edge points toward it.`;
+      text = `${opening}, ${roundLengthText(f.width)} across and ${fixed(magnification, 0)} times the arm plot's scale, centred between the linear prediction at ${pair(st.linear, 3)} and the exact step at ${pair(st.exact, 3)}. The gap between them is the step error, ${measuredText(st.error)} (${fixed(st.error, 6)} m); the scale bar is ${roundLengthText(f.scaleBar)}. The exact tip path comes in as a solid curve${moves ? ' and the linear path as a dashed line' : ''}.`;
+      const linearMove = len(sub(s.tip, st.linear));
+      const toExact = len(sub(s.tip, st.exact));
+      if (linearMove <= 1e-12) {
+        text += ` The tip starts with zero velocity, so the linear prediction is the current tip itself; the exact step still moves it ${measuredText(toExact)}.`;
+      } else if (linearMove < st.error / 4) {
+        text += ` The tip starts almost at rest: the linear prediction is only ${measuredText(linearMove)} from it, less than a quarter of the error, while the exact step moves it ${measuredText(toExact)}.`;
+      } else if (toExact < st.error / 4) {
+        text += ` The exact step comes back almost to where the tip started, ${measuredText(toExact)} from it and less than a quarter of the error, while the linear prediction runs on.`;
+      } else if (tipInside) {
+        text += ` The current tip, where the step starts, is inside the close-up, ${measuredText(toExact)} from the exact step.`;
+      } else {
+        text += ` The current tip, where the step starts, is ${measuredText(toExact)} away, outside the close-up; an arrow at the edge points toward it.`;
+      }
+      const drift = len(s.tip) - len(st.exact);
+      if (drift > 1e-6) text += ` The exact step ends ${measuredText(drift)} nearer the shoulder than the tip started.`;
     }
-    const drift = len(s.tip) - len(st.exact);
-    if (drift > 1e-6) description += ` The exact step ends ${measuredText(drift)} nearer the shoulder than the tip started.`;
-  }
+    return text;
+  };
   return [description, marks, table];
 }
 
@@ -848,6 +864,7 @@ class BaselineArm extends HTMLElement {
     this.apply(analyse(this.values, this.fraction));
     clearTimeout(this.timer);
     this.timer = setTimeout(() => {
+      this.describe();
       if (this.pending !== this.announced) {
         this.live.textContent = this.pending;
         this.announced = this.pending;
@@ -858,16 +875,31 @@ class BaselineArm extends HTMLElement {
     }
   }
 
+  /** Brings the plots' descriptions up to date with the last update. */
+  describe() {
+    const { at, of } = this.descriptions;
+    of.forEach((description, p) => {
+      const text = description();
+      if (this.texts[at + p] !== text) {
+        this.nodes[at + p].textContent = text;
+        this.texts[at + p] = text;
+      }
+    });
+  }
+
   /** Writes what changed since the last update; `primed` only records what is on the page. */
   apply(s, primed = false) {
     const plots = scenes(s, this.fraction);
+    const readouts = readoutTexts(s);
+    // The descriptions wait for the change to settle (see `describe`), except in markup.
     const texts = [
       fixed(s.col0[0], 3), fixed(s.col1[0], 3), fixed(s.col0[1], 3), fixed(s.col1[1], 3),
-      ...readoutTexts(s), statusSentence(s), ...plots.map(([description]) => description),
+      ...readouts, statusSentence(s), ...plots.map(([description]) => (primed ? description() : undefined)),
       ...plots.flatMap(([, , table]) => table.flat()),
     ];
+    this.descriptions = { at: 4 + readouts.length + 1, of: plots.map(([description]) => description) };
     texts.forEach((text, index) => {
-      if (this.texts[index] !== text) {
+      if (text !== undefined && this.texts[index] !== text) {
         if (!primed) this.nodes[index].textContent = text;
         this.texts[index] = text;
       }

@@ -1,6 +1,6 @@
 //! Prints the scene of a state given as a URL query, for a quick look.
 
-use experiment::{Controls, PLOTS, ReadoutKey, view};
+use experiment::{Controls, PLOTS, ReadoutKey, plot_descriptions, view};
 
 fn main() {
     let query = std::env::args().nth(1).unwrap_or_default();
@@ -8,16 +8,15 @@ fn main() {
     for notice in notices {
         println!("notice: {}", notice.message);
     }
-    match view(&controls) {
-        Ok(scene) => {
+    match view(&controls).and_then(|scene| Ok((scene, plot_descriptions(&controls)?))) {
+        Ok((scene, descriptions)) => {
             println!("J = {:?}", scene.jacobian);
             for (key, value) in ReadoutKey::ALL.iter().zip(&scene.readouts) {
                 println!("{}: {value} {}", key.label(), key.unit());
             }
             println!("{}", scene.status);
-            println!("{}", scene.announcement);
-            for (spec, plot) in PLOTS.iter().zip(&scene.plots) {
-                println!("{}: {}", spec.title, plot.description);
+            for (spec, description) in PLOTS.iter().zip(&descriptions) {
+                println!("{}: {description}", spec.title);
             }
         }
         Err(error) => println!("error: {error}"),

@@ -49,11 +49,20 @@ pub use view::readouts::{
 };
 pub use view::share::Share;
 pub use view::slots::{Action, Slot};
-pub use view::{Scene, scene};
+pub use view::{Scene, descriptions, scene};
 
 /// The whole scene for `controls`, with every overlay and the arm at the start of the step.
 pub fn view(controls: &Controls) -> Result<Scene, kinematics::InputError> {
     view_with(controls, &ViewOptions::default())
+}
+
+/// The plots' text descriptions for `controls`, with every overlay, in [`PlotKey::ALL`] order.
+/// They are apart from the [`Scene`] (see [`descriptions`]).
+pub fn plot_descriptions(controls: &Controls) -> Result<[String; 4], kinematics::InputError> {
+    Ok(descriptions(&analyse_with(
+        controls,
+        &ViewOptions::default(),
+    )?))
 }
 
 /// The whole scene for `controls` with the overlays and motion time of `options`.

@@ -14,11 +14,12 @@ use crate::state::{
     Controls, Field, Manipulation, SettingId, Setup, StateError, StateRecord, ViewOptions,
     apply_fields, mirror_elbow, settle, step_down_gradient,
 };
-use crate::view::outputs::{Property, Ui, walk};
+use crate::view::outputs::{Property, Ui, walk, walk_descriptions};
+use crate::view::readouts::announcement;
 use crate::view::share::Share;
 use crate::view::slots::{Action, Slot};
 use crate::view::writer::{DiffWriter, Edits, WrittenValues};
-use crate::view::{Scene, scene};
+use crate::view::{Scene, descriptions, scene};
 
 /// How long a change must settle before the live region announces it, ms.
 pub const ANNOUNCE_DELAY_MS: u32 = 700;
@@ -123,7 +124,6 @@ pub struct Session {
     written: WrittenValues,
     edits: Edits,
     announced: String,
-    pending_announcement: String,
     last: Option<(Analysis, Scene)>,
     /// The attributes gave notices, which the first effects log.
     warn_at_start: bool,
@@ -179,7 +179,6 @@ impl Session {
             written: WrittenValues::default(),
             edits: Edits::default(),
             announced: String::new(),
-            pending_announcement: String::new(),
             last: None,
             warn_at_start: false,
             rendered: None,
@@ -227,6 +226,7 @@ impl Session {
         };
         let mut writer = DiffWriter::priming(&mut self.written, &mut self.edits);
         walk(&analysis, &rendered_scene, &ui, &mut writer);
+        walk_descriptions(&descriptions(&analysis), &mut writer);
     }
 
     /// Takes the values a reader may have put into the page's fields before the module
@@ -656,17 +656,19 @@ impl Session {
         };
         let mut writer = DiffWriter::new(&mut self.written, &mut self.edits);
         walk(&analysis, &scene, &ui, &mut writer);
+        if self.last.is_none() {
+            // The first frame shows the element's own state, which may not be the one its
+            // markup was rendered in: its descriptions are brought up to date at once.
+            walk_descriptions(&descriptions(&analysis), &mut writer);
+        } else {
+            // Later ones leave the descriptions and the announcement to the timer, which runs
+            // once the changes stop. Nothing is announced merely because the page loaded; the
+            // first change is, even one that comes back to where it started.
+            effects |= Effects::ANNOUNCE_LATER;
+        }
         self.held.clear();
         if self.playing.is_some() && !time.is_finite() {
             effects |= self.schedule();
-        }
-        if scene.announcement != self.pending_announcement {
-            self.pending_announcement.clone_from(&scene.announcement);
-        }
-        // Nothing is announced merely because the page loaded; the first change is, even one
-        // that comes back to where it started.
-        if self.last.is_some() && self.pending_announcement != self.announced {
-            effects |= Effects::ANNOUNCE_LATER;
         }
         self.last = Some((analysis, scene));
         if std::mem::take(&mut self.user_change) {
@@ -685,12 +687,18 @@ impl Session {
         self.edits.unpacked()
     }
 
-    /// The announcement timer fired: the live region says the settled velocity and rank, once.
-    /// Apply [`Session::edits`] after.
+    /// The announcement timer fired: the plots' descriptions catch up with the settled state,
+    /// and the live region says its velocity and rank, once. Apply [`Session::edits`] after.
     pub fn announce(&mut self) {
         self.edits.clear();
-        if self.pending_announcement != self.announced {
-            self.announced.clone_from(&self.pending_announcement);
+        let Some((analysis, _)) = &self.last else {
+            return;
+        };
+        let mut writer = DiffWriter::new(&mut self.written, &mut self.edits);
+        walk_descriptions(&descriptions(analysis), &mut writer);
+        let said = announcement(analysis);
+        if said != self.announced {
+            self.announced = said;
             self.edits
                 .push(Slot::Live, Property::Text, Some(&self.announced));
         }

@@ -17,6 +17,16 @@ fn detail(scene: &Scene) -> &PlotScene {
     &scene.plots[index]
 }
 
+/// The close-up's description for `controls`, which the page brings up to date once a change
+/// has settled.
+fn description(controls: &Controls) -> String {
+    let index = PLOTS
+        .iter()
+        .position(|spec| spec.key.name() == "detail")
+        .expect("the close-up is a plot");
+    experiment::plot_descriptions(controls).unwrap()[index].clone()
+}
+
 fn mark<'a>(plot: &'a PlotScene, key: &str) -> &'a Mark {
     plot.all_marks()
         .find(|mark| mark.key == key)
@@ -98,7 +108,8 @@ fn the_tip_the_linear_end_and_the_exact_end_are_apart() {
         magnified += 1;
         let scene = experiment::scene(&analysis);
         let plot = detail(&scene);
-        let context = format!("{controls:?}: {}", plot.description);
+        let description = description(&controls);
+        let context = format!("{controls:?}: {description}");
         let [tip, linear, exact] = ["tip", "linear", "exact"].map(|key| mark(plot, key));
         assert!(linear.visible && exact.visible, "{context}");
         assert!(
@@ -113,8 +124,7 @@ fn the_tip_the_linear_end_and_the_exact_end_are_apart() {
                 analysis.tip.distance(analysis.step.linear) < analysis.step.error / 4.0;
             if standing_still {
                 assert!(
-                    plot.description.contains("zero velocity")
-                        || plot.description.contains("almost at rest"),
+                    description.contains("zero velocity") || description.contains("almost at rest"),
                     "{context}"
                 );
             }
@@ -122,7 +132,7 @@ fn the_tip_the_linear_end_and_the_exact_end_are_apart() {
             let back_at_start =
                 analysis.tip.distance(analysis.step.exact) < analysis.step.error / 4.0;
             if back_at_start {
-                assert!(plot.description.contains("comes back almost"), "{context}");
+                assert!(description.contains("comes back almost"), "{context}");
             }
             assert!(
                 back_at_start || centre(tip).distance(centre(exact)) >= APART,
@@ -203,9 +213,10 @@ fn no_text_is_empty_or_nan() {
     for controls in states() {
         let scene = view(&controls).unwrap();
         let plot = detail(&scene);
-        assert!(!plot.description.is_empty());
-        assert!(!plot.description.contains("NaN"), "{}", plot.description);
-        assert!(!plot.description.contains("-0.000"), "{}", plot.description);
+        let description = description(&controls);
+        assert!(!description.is_empty());
+        assert!(!description.contains("NaN"), "{}", description);
+        assert!(!description.contains("-0.000"), "{}", description);
         for mark in plot.all_marks() {
             if mark.visible && mark.tag == experiment::plot::Tag::Text {
                 assert!(!mark.text.trim().is_empty(), "{} is empty", mark.key);
@@ -242,6 +253,7 @@ fn a_note_says_when_there_is_nothing_to_magnify() {
     for (controls, says) in cases {
         let scene = view(&controls).unwrap();
         let plot = detail(&scene);
+        let description = description(&controls);
         let note = note(plot).unwrap_or_else(|| panic!("no note for {controls:?}"));
         assert!(note.contains(says), "{note}");
         assert!(note.contains("nothing to magnify"), "{note}");
@@ -257,9 +269,9 @@ fn a_note_says_when_there_is_nothing_to_magnify() {
             assert!(!mark(plot, key).visible, "{key} shown: {note}");
         }
         assert!(
-            plot.description.contains("nothing to magnify"),
+            description.contains("nothing to magnify"),
             "{}",
-            plot.description
+            description
         );
     }
     // And no note where there is a gap to see.
@@ -270,10 +282,11 @@ fn a_note_says_when_there_is_nothing_to_magnify() {
 fn the_description_names_the_error() {
     let scene = view(&Controls::default()).unwrap();
     let plot = detail(&scene);
+    let description = description(&Controls::default());
     assert!(
-        plot.description.contains("4.999 mm (0.004999 m)"),
+        description.contains("4.999 mm (0.004999 m)"),
         "{}",
-        plot.description
+        description
     );
     assert_eq!(mark(plot, "gap-label").text, "error 4.999 mm");
     assert_eq!(mark(plot, "scale-label").text, "5 mm");
@@ -281,9 +294,9 @@ fn the_description_names_the_error() {
     assert!(!mark(plot, "tip").visible);
     assert!(mark(plot, "pointer-shaft").visible);
     assert!(
-        plot.description.contains("outside the close-up"),
+        description.contains("outside the close-up"),
         "{}",
-        plot.description
+        description
     );
 }
 
@@ -291,6 +304,7 @@ fn the_description_names_the_error() {
 fn the_null_motion_shows_the_inward_drift() {
     let scene = view(&Preset::NullMotion.controls()).unwrap();
     let plot = detail(&scene);
+    let description = description(&Preset::NullMotion.controls());
     // The linear model says the tip stays at (2, 0); the exact step lands 9.992 mm inward.
     assert_eq!(mark(plot, "gap-label").text, "error 9.992 mm");
     assert!(mark(plot, "tip").visible, "the tip is in the close-up");
@@ -305,13 +319,9 @@ fn the_null_motion_shows_the_inward_drift() {
     );
     assert!((exact.y - linear.y).abs() < 0.01);
     assert!(
-        plot.description.contains("9.992 mm nearer the shoulder"),
+        description.contains("9.992 mm nearer the shoulder"),
         "{}",
-        plot.description
+        description
     );
-    assert!(
-        plot.description.contains("zero velocity"),
-        "{}",
-        plot.description
-    );
+    assert!(description.contains("zero velocity"), "{}", description);
 }

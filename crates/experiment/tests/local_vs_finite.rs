@@ -8,15 +8,34 @@ use experiment::analysis::INNER;
 use experiment::plot::Mark;
 use experiment::view::motion::{motion_time_spoken, motion_time_text};
 use experiment::{
-    ControlId, Controls, Overlay, Overlays, PLOTS, Preset, Scene, ViewOptions, view, view_with,
+    ControlId, Controls, Overlay, Overlays, PLOTS, Preset, Scene, ViewOptions, analyse_with,
+    descriptions,
 };
 
-fn scene(controls: &Controls) -> Scene {
-    view(controls).expect("valid controls")
+/// A scene with the plots' descriptions, which the page brings up to date once a change settles.
+#[derive(Debug, PartialEq)]
+struct Shown {
+    scene: Scene,
+    descriptions: [String; 4],
 }
 
-fn scene_with(controls: &Controls, options: ViewOptions) -> Scene {
-    view_with(controls, &options).expect("valid controls")
+impl std::ops::Deref for Shown {
+    type Target = Scene;
+    fn deref(&self) -> &Scene {
+        &self.scene
+    }
+}
+
+fn scene(controls: &Controls) -> Shown {
+    scene_with(controls, ViewOptions::default())
+}
+
+fn scene_with(controls: &Controls, options: ViewOptions) -> Shown {
+    let analysis = analyse_with(controls, &options).expect("valid controls");
+    Shown {
+        scene: experiment::scene(&analysis),
+        descriptions: descriptions(&analysis),
+    }
 }
 
 fn controls(preset: Preset, changes: &[(ControlId, f64)]) -> Controls {
@@ -38,12 +57,12 @@ fn mark<'a>(scene: &'a Scene, plot: &str, key: &str) -> &'a Mark {
         .unwrap_or_else(|| panic!("mark {plot}/{key} exists"))
 }
 
-fn description<'a>(scene: &'a Scene, plot: &str) -> &'a str {
+fn description<'a>(shown: &'a Shown, plot: &str) -> &'a str {
     let index = PLOTS
         .iter()
         .position(|spec| spec.key.name() == plot)
         .unwrap();
-    &scene.plots[index].description
+    &shown.descriptions[index]
 }
 
 fn number(mark: &Mark, name: &str) -> f64 {
@@ -512,8 +531,8 @@ fn no_state_shows_nan_or_negative_zero_in_the_new_views() {
                 controls,
                 ViewOptions::default().with_motion_fraction(fraction),
             );
-            for plot in &scene.plots {
-                let texts = std::iter::once(plot.description.as_str())
+            for (plot, description) in scene.plots.iter().zip(&scene.descriptions) {
+                let texts = std::iter::once(description.as_str())
                     .chain(plot.all_marks().map(|mark| mark.text.as_str()))
                     .chain(
                         plot.all_marks()

@@ -573,9 +573,12 @@ fn svg_snapshots_of_the_interactions() {
     let mut mismatches = Vec::new();
     for (name, controls, manipulation) in states {
         let scene = scene_of(&controls, &manipulation);
-        for (spec, plot) in PLOTS.iter().zip(&scene.plots).take(2) {
+        let analysis = experiment::analyse_with(&controls, &options(manipulation)).unwrap();
+        let descriptions = experiment::descriptions(&analysis);
+        for ((spec, plot), description) in PLOTS.iter().zip(&scene.plots).zip(&descriptions).take(2)
+        {
             let path = directory.join(format!("manipulation-{name}-{}.svg", spec.key.name()));
-            let actual = experiment::plot::svg::render_svg(spec, plot);
+            let actual = experiment::plot::svg::render_svg(spec, plot, description);
             if update {
                 std::fs::write(&path, &actual).unwrap();
                 continue;

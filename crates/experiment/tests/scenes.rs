@@ -113,7 +113,12 @@ fn null_motion_has_no_initial_velocity_but_still_moves() {
     assert!(!mark(&scene, "velocity", "sum-head").visible);
     assert!(mark(&scene, "velocity", "shoulder-shaft").visible);
     assert!(mark(&scene, "velocity", "elbow-head").visible);
-    assert!(scene.plots[1].description.contains("zero, no arrow"));
+    let descriptions = experiment::plot_descriptions(&Preset::NullMotion.controls()).unwrap();
+    assert!(
+        descriptions[1].contains("zero, no arrow"),
+        "{}",
+        descriptions[1]
+    );
     assert!(scene.status.contains("(0.447, -0.894)"), "{}", scene.status);
 }
 
@@ -232,9 +237,10 @@ fn svg_snapshots() {
     let mut mismatches = Vec::new();
     for preset in Preset::ALL {
         let scene = scene(preset);
-        for (spec, plot) in PLOTS.iter().zip(&scene.plots) {
+        let descriptions = experiment::plot_descriptions(&preset.controls()).unwrap();
+        for ((spec, plot), description) in PLOTS.iter().zip(&scene.plots).zip(&descriptions) {
             let path = directory.join(format!("{}-{}.svg", preset.key(), spec.key.name()));
-            let actual = render_svg(spec, plot);
+            let actual = render_svg(spec, plot, description);
             if update {
                 std::fs::write(&path, &actual).unwrap();
                 continue;

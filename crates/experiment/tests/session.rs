@@ -183,6 +183,42 @@ fn the_live_region_speaks_once_a_change_settles_not_on_load() {
 }
 
 #[test]
+fn the_plots_descriptions_catch_up_once_a_change_settles() {
+    let arm = Slot::Description(experiment::PlotKey::Arm);
+    let mut session = hydrated(&[], None);
+    session.frame(0.0);
+    session.input(Slot::Slider(ControlId::ElbowAngle).index(), "0");
+    let effects = session.frame(16.0);
+    // The frame of a change draws the plots and leaves their descriptions to the timer.
+    assert_eq!(
+        readout(&session, ReadoutKey::Tip).as_deref(),
+        Some("(2.000, 0.000)")
+    );
+    assert_eq!(text(&session, arm), None);
+    assert!(effects.contains(Effects::ANNOUNCE_LATER));
+    session.announce();
+    let description = text(&session, arm).expect("the arm plot's description is written");
+    assert!(
+        description.contains("tip at (2.000, 0.000)"),
+        "{description}"
+    );
+    session.announce();
+    assert!(session.edits().is_empty(), "written once");
+}
+
+#[test]
+fn a_first_frame_in_another_state_than_the_markup_writes_its_descriptions_at_once() {
+    let arm = Slot::Description(experiment::PlotKey::Arm);
+    let mut session = hydrated(&[("url-state", "")], Some("?q2=0"));
+    session.frame(0.0);
+    let description = text(&session, arm).expect("written on the first frame");
+    assert!(
+        description.contains("tip at (2.000, 0.000)"),
+        "{description}"
+    );
+}
+
+#[test]
 fn copying_a_link_falls_back_to_a_selected_field_where_the_page_refuses() {
     let mut session = hydrated(&[], None);
     session.frame(0.0);

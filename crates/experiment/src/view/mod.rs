@@ -20,7 +20,7 @@ use crate::analysis::Analysis;
 use crate::spec::PlotKey;
 use panels::{PanelsScene, panels_scene};
 use plot::PlotScene;
-use readouts::{ReadoutKey, announcement, jacobian_cells, readouts, status_sentence};
+use readouts::{ReadoutKey, jacobian_cells, readouts, status_sentence};
 
 /// Everything the experiment shows for one state.
 #[derive(Clone, Debug, PartialEq)]
@@ -31,10 +31,8 @@ pub struct Scene {
     pub readouts: [String; 14],
     /// What the state means, in a sentence or two.
     pub status: String,
-    /// The short summary a live region announces.
-    pub announcement: String,
     /// One scene per plot, in [`PlotKey::ALL`] order. Shared: a plot that depends only on what
-    /// did not change is the very same scene.
+    /// did not change is the very same scene. Their descriptions are apart, in [`descriptions`].
     pub plots: [Rc<PlotScene>; 4],
     /// The readouts, notes and handles of the interactions.
     pub panels: PanelsScene,
@@ -48,13 +46,19 @@ impl Scene {
     }
 }
 
+/// The plots' text descriptions for an analysed state, in [`PlotKey::ALL`] order. They are not
+/// part of the [`Scene`]: the page brings them up to date once a change has settled, when a
+/// reader of them could take them in, rather than on every frame of a drag.
+pub fn descriptions(analysis: &Analysis) -> [String; 4] {
+    PlotKey::ALL.map(|key| plot::description(key, analysis))
+}
+
 /// The scene of an analysed state.
 pub fn scene(analysis: &Analysis) -> Scene {
     Scene {
         jacobian: jacobian_cells(analysis),
         readouts: readouts(analysis),
         status: status_sentence(analysis),
-        announcement: announcement(analysis),
         plots: PlotKey::ALL.map(|key| plot::scene(key, analysis)),
         panels: panels_scene(analysis),
     }

@@ -46,6 +46,10 @@ pub trait Outputs {
     fn plot(&mut self, _plot: PlotKey, _scene: &Rc<PlotScene>) -> bool {
         true
     }
+
+    /// Called before the plots' descriptions, which are walked on their own (see
+    /// [`walk_descriptions`]).
+    fn descriptions(&mut self) {}
 }
 
 /// What the widget shows besides the scene: its own state of mind.
@@ -134,14 +138,21 @@ pub fn walk(analysis: &Analysis, scene: &Scene, ui: &Ui<'_>, out: &mut impl Outp
                 flag(out, Slot::Legend(plot, entry as u16), "hidden", hidden);
             }
         }
-        let description = &scene.plots[plot.index()].description;
-        out.put(Slot::Description(plot), Property::Text, Some(description));
     }
     motion(analysis, ui, out);
     share(ui, out);
     interactions(analysis, scene, ui, out);
     for plot in PlotKey::ALL {
         plot_values(plot, &scene.plots[plot.index()], out);
+    }
+}
+
+/// The plots' text descriptions, in [`PlotKey::ALL`] order: apart from [`walk`], because the
+/// page brings them up to date once a change has settled rather than on every frame.
+pub fn walk_descriptions(descriptions: &[String; 4], out: &mut impl Outputs) {
+    out.descriptions();
+    for (plot, description) in PlotKey::ALL.into_iter().zip(descriptions) {
+        out.put(Slot::Description(plot), Property::Text, Some(description));
     }
 }
 

@@ -133,11 +133,21 @@ enum Written {
     Is(Option<String>),
 }
 
-/// What was last written, position by position: the values before the plots, then each plot's.
+/// What was last written, position by position: the values before the plots, each plot's, and
+/// the plots' descriptions.
 #[derive(Clone, Debug, Default)]
 pub struct WrittenValues {
     general: Vec<(u16, Written)>,
     plots: [PlotWritten; 4],
+    descriptions: Vec<(u16, Written)>,
+}
+
+/// Which run of positions a writer is in.
+#[derive(Clone, Copy, Debug)]
+enum Group {
+    General,
+    Plot(PlotKey),
+    Descriptions,
 }
 
 #[derive(Clone, Debug, Default)]
@@ -171,7 +181,7 @@ pub struct DiffWriter<'a> {
     written: &'a mut WrittenValues,
     edits: &'a mut Edits,
     priming: bool,
-    group: Option<PlotKey>,
+    group: Group,
     cursor: usize,
 }
 
@@ -182,7 +192,7 @@ impl<'a> DiffWriter<'a> {
             written,
             edits,
             priming: false,
-            group: None,
+            group: Group::General,
             cursor: 0,
         }
     }
@@ -199,8 +209,9 @@ impl<'a> DiffWriter<'a> {
 
     fn position(&mut self, slot: Option<u16>) -> &mut Written {
         let values = match self.group {
-            None => &mut self.written.general,
-            Some(plot) => &mut self.written.plots[plot.index()].values,
+            Group::General => &mut self.written.general,
+            Group::Plot(plot) => &mut self.written.plots[plot.index()].values,
+            Group::Descriptions => &mut self.written.descriptions,
         };
         if values.len() <= self.cursor {
             values.resize(self.cursor + 1, (u16::MAX, Written::Unknown));
@@ -256,9 +267,14 @@ impl Outputs for DiffWriter<'_> {
             return false;
         }
         written.scene = Some(Rc::clone(scene));
-        self.group = Some(plot);
+        self.group = Group::Plot(plot);
         self.cursor = 0;
         true
+    }
+
+    fn descriptions(&mut self) {
+        self.group = Group::Descriptions;
+        self.cursor = 0;
     }
 }
 

@@ -198,6 +198,26 @@ pub(crate) fn scene(analysis: &Analysis) -> Rc<PlotScene> {
     ]);
     marks.extend(interaction_marks(analysis, &frame));
 
+    let table = vec![
+        point_row("Shoulder", DVec2::ZERO),
+        point_row("Elbow", analysis.elbow),
+        point_row("Current tip", analysis.tip),
+        point_row("Linear prediction", step.linear),
+        point_row("Exact step", step.exact),
+    ];
+    Rc::new(PlotScene { axes, marks, table })
+}
+
+/// The arm plot's text description, for readers who cannot see it.
+pub(crate) fn description(analysis: &Analysis) -> String {
+    let step = &analysis.step;
+    let overlays = analysis.options.overlays;
+    let show_ellipse = overlays.contains(Overlay::Ellipse);
+    let show_motion = overlays.contains(Overlay::Motion);
+    let motion = &analysis.motion;
+    let moved = show_motion && analysis.options.motion_fraction() > 0.0;
+    let ellipse = &analysis.ellipse;
+    let frame = analysis.frames.arm;
     let mut description = format!(
         "Arm and step positions in metres, axes from {range} on both x and y. Shoulder at the \
          origin, elbow at {elbow}, tip at {tip}. After {duration} s with the rates held, the \
@@ -247,19 +267,7 @@ pub(crate) fn scene(analysis: &Analysis) -> Rc<PlotScene> {
         }
     }
     description.push_str(&target_description(analysis));
-    let table = vec![
-        point_row("Shoulder", DVec2::ZERO),
-        point_row("Elbow", analysis.elbow),
-        point_row("Current tip", analysis.tip),
-        point_row("Linear prediction", step.linear),
-        point_row("Exact step", step.exact),
-    ];
-    Rc::new(PlotScene {
-        description,
-        axes,
-        marks,
-        table,
-    })
+    description
 }
 
 fn line(shown: bool, key: &'static str, class: &'static str, from: DVec2, to: DVec2) -> Mark {

@@ -75,13 +75,38 @@ pub(crate) fn scene(analysis: &Analysis) -> Rc<PlotScene> {
     thread_local! {
         static MEMO: Memo<Input, Rc<PlotScene>> = const { Memo::new(Vec::new()) };
     }
-    let input = Input {
-        convergence: analysis.convergence,
-        frame: analysis.frames.convergence,
-        duration: analysis.controls.get(ControlId::Duration),
-        error: analysis.step.error,
-    };
-    memoised(&MEMO, input, |input| Rc::new(draw(input)))
+    memoised(&MEMO, Input::of(analysis), |input| Rc::new(draw(input)))
+}
+
+impl Input {
+    fn of(analysis: &Analysis) -> Input {
+        Input {
+            convergence: analysis.convergence,
+            frame: analysis.frames.convergence,
+            duration: analysis.controls.get(ControlId::Duration),
+            error: analysis.step.error,
+        }
+    }
+
+    /// The curve has a point at or above the error floor.
+    fn has_curve(&self) -> bool {
+        let floor = self.convergence.floor;
+        self.convergence
+            .samples
+            .iter()
+            .any(|sample| sample.error >= floor)
+    }
+
+    /// The current Δt is marked on the curve: inside the axes and above the floor.
+    fn current_shown(&self) -> bool {
+        (1e-3..=1.0).contains(&self.duration) && self.error >= self.convergence.floor
+    }
+}
+
+/// The step-error plot's text description, for readers who cannot see it.
+pub(crate) fn description(analysis: &Analysis) -> String {
+    let input = Input::of(analysis);
+    describe(&input, input.has_curve(), input.current_shown())
 }
 
 fn draw(input: &Input) -> PlotScene {
@@ -91,7 +116,7 @@ fn draw(input: &Input) -> PlotScene {
     let duration = input.duration;
     let error = input.error;
     let frame = input.frame;
-    let has_curve = samples.iter().any(|sample| sample.error >= floor);
+    let has_curve = input.has_curve();
 
     let mut curve = SvgPath::with_points(samples.len());
     for (index, sample) in samples.iter().enumerate() {
@@ -103,7 +128,7 @@ fn draw(input: &Input) -> PlotScene {
         }
     }
 
-    let current_shown = (1e-3..=1.0).contains(&duration) && error >= floor;
+    let current_shown = input.current_shown();
     let anchor = if current_shown {
         Some(ErrorSample { duration, error })
     } else {
@@ -167,12 +192,7 @@ fn draw(input: &Input) -> PlotScene {
         format!("{duration_text} (current)").into(),
         error_text(error).into(),
     ]);
-    PlotScene {
-        description: describe(input, has_curve, current_shown),
-        axes,
-        marks,
-        table,
-    }
+    PlotScene { axes, marks, table }
 }
 
 /// An error as the readouts print it (six decimals) where that shows its

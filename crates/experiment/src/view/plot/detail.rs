@@ -235,12 +235,7 @@ pub(crate) fn scene(analysis: &Analysis) -> Rc<PlotScene> {
         row("Exact step", step.exact),
         row("Centre of the close-up", frame.centre),
     ];
-    Rc::new(PlotScene {
-        description: describe(analysis, nothing, tip_inside, magnification),
-        axes,
-        marks,
-        table,
-    })
+    Rc::new(PlotScene { axes, marks, table })
 }
 
 /// Why the close-up has nothing to show, or `None` when the step error is a gap worth seeing.
@@ -283,13 +278,12 @@ fn note_lines(nothing: Option<Nothing>) -> [&'static str; 2] {
     }
 }
 
-fn describe(
-    analysis: &Analysis,
-    nothing: Option<Nothing>,
-    tip_inside: bool,
-    magnification: f64,
-) -> String {
+/// The close-up's text description, for readers who cannot see it.
+pub(crate) fn description(analysis: &Analysis) -> String {
     let step = &analysis.step;
+    let nothing = nothing_to_magnify(analysis);
+    let tip_inside = is_inside(analysis.frames.detail.to_px(analysis.tip), INSIDE_MARGIN);
+    let magnification = analysis.frames.detail.scale() / analysis.frames.arm.scale();
     let opening = "Close-up of the end of the step";
     match nothing {
         Some(Nothing::NoStep) => {

@@ -250,8 +250,6 @@ pub(crate) const EXACT_ENTRY: LegendEntry = LegendEntry {
 /// A plot's state-dependent content.
 #[derive(Clone, Debug, PartialEq)]
 pub struct PlotScene {
-    /// A text description with the live values, for readers who cannot see the plot.
-    pub description: String,
     /// The frame, grid, ticks and axis labels, drawn first. Shared: they depend only on the
     /// plot's range, which most updates leave as it was.
     pub axes: Rc<[Mark]>,
@@ -319,6 +317,18 @@ pub fn scene(plot: PlotKey, analysis: &Analysis) -> Rc<PlotScene> {
         PlotKey::Velocity => velocity::scene(analysis),
         PlotKey::Convergence => convergence::scene(analysis),
         PlotKey::Detail => detail::scene(analysis),
+    }
+}
+
+/// The text description of `plot` with the live values, for readers who cannot see it. Not
+/// part of its scene: the page brings it up to date once a change has settled (see
+/// [`crate::view::descriptions`]), not on every frame of a drag.
+pub fn description(plot: PlotKey, analysis: &Analysis) -> String {
+    match plot {
+        PlotKey::Arm => arm::description(analysis),
+        PlotKey::Velocity => velocity::description(analysis),
+        PlotKey::Convergence => convergence::description(analysis),
+        PlotKey::Detail => detail::description(analysis),
     }
 }
 

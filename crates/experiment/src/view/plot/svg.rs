@@ -4,9 +4,9 @@
 use super::{Mark, PlotScene, PlotSpec, Swatch, px};
 use crate::analysis::SIZE;
 
-/// The SVG markup of one plot, with its title and description for assistive
+/// The SVG markup of one plot, with its title and `description` for assistive
 /// technology. Every value is escaped.
-pub fn render_svg(spec: &PlotSpec, scene: &PlotScene) -> String {
+pub fn render_svg(spec: &PlotSpec, scene: &PlotScene, description: &str) -> String {
     let mut out = String::new();
     let size = px(SIZE);
     out.push_str(&format!(
@@ -17,7 +17,7 @@ pub fn render_svg(spec: &PlotSpec, scene: &PlotScene) -> String {
     out.push_str(&format!(
         "<title>{}</title>\n<desc>{}</desc>\n",
         escape(spec.title),
-        escape(&scene.description)
+        escape(description)
     ));
     for mark in scene.all_marks() {
         write_mark(&mut out, mark);

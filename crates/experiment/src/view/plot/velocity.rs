@@ -70,16 +70,7 @@ pub(crate) fn scene(analysis: &Analysis) -> Rc<PlotScene> {
     let axes = axes_marks(frame, "vₓ (m/s)", "vᵧ (m/s)");
     // Room for every mark up front: the list is extended in parts, and marks are large.
     let mut marks = Vec::with_capacity(MARKS);
-    let null_space = match analysis.singularity {
-        Singularity::RankOne {
-            null_rates,
-            reachable,
-            ..
-        } if analysis.options.overlays.contains(Overlay::NullSpace) => {
-            Some((null_rates, reachable))
-        }
-        _ => None,
-    };
+    let null_space = null_space(analysis);
     marks.extend(null_space_marks(&frame, null_space));
     marks.extend(request_marks(analysis, &frame));
     marks.extend(arrow(
@@ -108,6 +99,24 @@ pub(crate) fn scene(analysis: &Analysis) -> Rc<PlotScene> {
             .attr("r", px(2.5)),
     );
 
+    let table = vec![
+        point_row("Shoulder contribution", analysis.contributions.shoulder),
+        point_row("Elbow contribution", analysis.contributions.elbow),
+        point_row("Sum: tip velocity", analysis.velocity),
+    ];
+    Rc::new(PlotScene { axes, marks, table })
+}
+
+/// The velocity plot's text description, for readers who cannot see it.
+pub(crate) fn description(analysis: &Analysis) -> String {
+    let contributions = &analysis.contributions;
+    let vectors = [
+        contributions.shoulder,
+        contributions.elbow,
+        analysis.velocity,
+    ];
+    let frame = analysis.frames.velocity;
+    let null_space = null_space(analysis);
     let describe = |vector: DVec2| {
         if is_drawn(vector) {
             format!("{} m/s", pair_text(vector, 3))
@@ -134,17 +143,21 @@ pub(crate) fn scene(analysis: &Analysis) -> Rc<PlotScene> {
         ));
     }
     description.push_str(&request_description(analysis));
-    let table = vec![
-        point_row("Shoulder contribution", analysis.contributions.shoulder),
-        point_row("Elbow contribution", analysis.contributions.elbow),
-        point_row("Sum: tip velocity", analysis.velocity),
-    ];
-    Rc::new(PlotScene {
-        description,
-        axes,
-        marks,
-        table,
-    })
+    description
+}
+
+/// The null-space rates and the one reachable direction, at a singular pose with the overlay on.
+fn null_space(analysis: &Analysis) -> Option<(DVec2, DVec2)> {
+    match analysis.singularity {
+        Singularity::RankOne {
+            null_rates,
+            reachable,
+            ..
+        } if analysis.options.overlays.contains(Overlay::NullSpace) => {
+            Some((null_rates, reachable))
+        }
+        _ => None,
+    }
 }
 
 /// The line through the origin along the one reachable direction, across the
