@@ -493,19 +493,21 @@ test.describe('names, roles and descriptions', () => {
     await expect(page.getByRole('img', { name: 'Velocity contributions (m/s)' })).toHaveAccessibleDescription(
       /\(0\.000, 0\.500\) m\/s/,
     );
-    // A change of every control changes what every plot shows, and so its description.
+    // A change of every control changes what every plot shows, and so its description, once
+    // the change has settled: the descriptions are not rewritten on every frame of a drag.
     await host(page).evaluate((element) => {
       (element as unknown as { state: object }).state = { q1: 30, q2: 45, rate1: 1, rate2: 0.3, dt: 0.5 };
     });
     await nextFrames(page);
     let index = 0;
     for (const plot of await plots.all()) {
-      const after = await plot.evaluate((element) => {
-        const ids = (element.getAttribute('aria-describedby') ?? '').split(/\s+/);
-        const root = element.getRootNode() as ShadowRoot;
-        return ids.map((id) => root.getElementById(id)?.textContent ?? '').join(' ');
-      });
-      expect(after, `description ${index} changes with the state`).not.toBe(before[index]);
+      const described = () =>
+        plot.evaluate((element) => {
+          const ids = (element.getAttribute('aria-describedby') ?? '').split(/\s+/);
+          const root = element.getRootNode() as ShadowRoot;
+          return ids.map((id) => root.getElementById(id)?.textContent ?? '').join(' ');
+        });
+      await expect.poll(described, { message: `description ${index} changes with the state` }).not.toBe(before[index]);
       index += 1;
     }
   });
