@@ -173,32 +173,71 @@ fn write_digits(
         fraction -= scale;
     }
     let negative = (whole != 0 || fraction != 0) && value < 0.0;
-    // Right to left: the decimals (with their leading zeros), the point, the whole part.
+    // Right to left: the decimals (with their leading zeros), the point, the whole part; two
+    // digits at a time, which halves the divisions of a typical coordinate.
     let mut start = FixedText::CAPACITY;
-    for _ in 0..decimals {
-        let (rest, digit) = split_last_digit(fraction);
-        start -= 1;
-        buffer[start] = b'0' + digit;
+    let mut left = decimals;
+    while left >= 2 {
+        let (rest, pair) = split_last_pair(fraction);
+        start -= 2;
+        put_pair(buffer, start, pair);
         fraction = rest;
+        left -= 2;
+    }
+    if left == 1 {
+        start -= 1;
+        buffer[start] = b'0' + split_last_digit(fraction).1;
     }
     if decimals > 0 {
         start -= 1;
         buffer[start] = b'.';
     }
-    loop {
-        let (rest, digit) = split_last_digit(whole);
-        start -= 1;
-        buffer[start] = b'0' + digit;
+    while whole >= 100 {
+        let (rest, pair) = split_last_pair(whole);
+        start -= 2;
+        put_pair(buffer, start, pair);
         whole = rest;
-        if whole == 0 {
-            break;
-        }
+    }
+    if whole >= 10 {
+        start -= 2;
+        put_pair(buffer, start, whole as u8);
+    } else {
+        start -= 1;
+        buffer[start] = b'0' + whole as u8;
     }
     if negative {
         start -= 1;
         buffer[start] = b'-';
     }
     Ok(start)
+}
+
+/// "00", "01", … "99", one after another.
+const DIGIT_PAIRS: &[u8; 200] = b"\
+    0001020304050607080910111213141516171819\
+    2021222324252627282930313233343536373839\
+    4041424344454647484950515253545556575859\
+    6061626364656667686970717273747576777879\
+    8081828384858687888990919293949596979899";
+
+/// Writes the two digits of `pair`, below 100, at `start`.
+#[inline(always)]
+fn put_pair(buffer: &mut [u8; FixedText::CAPACITY], start: usize, pair: u8) {
+    let at = 2 * usize::from(pair % 100);
+    buffer[start] = DIGIT_PAIRS[at];
+    buffer[start + 1] = DIGIT_PAIRS[at + 1];
+}
+
+/// `number / 100` and its last two decimal digits, by a multiply and a shift below 2³² (exact
+/// there: 0x51EB_851F / 2³⁷ is 1/100 to within 2⁻³⁷), as [`split_last_digit`] does for one.
+#[inline(always)]
+fn split_last_pair(number: u64) -> (u64, u8) {
+    let rest = if number <= u64::from(u32::MAX) {
+        (number * 0x51EB_851F) >> 37
+    } else {
+        number / 100
+    };
+    (rest, (number - rest * 100) as u8)
 }
 
 /// `number / 10` and its last decimal digit. Below 2³² by a multiply and a shift, which is exact
@@ -343,6 +382,25 @@ mod tests {
                 (number / 10, (number % 10) as u8),
                 "{number}"
             );
+        }
+    }
+
+    #[test]
+    fn last_pair_split_is_exact_across_the_u32_boundary() {
+        for number in (0..100_000u64)
+            .chain((u64::from(u32::MAX) - 100_000)..=(u64::from(u32::MAX) + 100_000))
+            .chain([999_999_999_999_999, u64::MAX])
+        {
+            assert_eq!(
+                split_last_pair(number),
+                (number / 100, (number % 100) as u8),
+                "{number}"
+            );
+        }
+        for pair in 0..100u8 {
+            let mut buffer = [0; FixedText::CAPACITY];
+            put_pair(&mut buffer, 0, pair);
+            assert_eq!(&buffer[..2], format!("{pair:02}").as_bytes());
         }
     }
 
