@@ -1,6 +1,6 @@
 //! Prints the scene of a state given as a URL query, for a quick look.
 
-use experiment::{Controls, PLOTS, ReadoutKey, plot_descriptions, view};
+use experiment::{Controls, PLOTS, ReadoutKey, analyse, announcement, descriptions, scene};
 
 fn main() {
     let query = std::env::args().nth(1).unwrap_or_default();
@@ -8,14 +8,16 @@ fn main() {
     for notice in notices {
         println!("notice: {}", notice.message);
     }
-    match view(&controls).and_then(|scene| Ok((scene, plot_descriptions(&controls)?))) {
-        Ok((scene, descriptions)) => {
+    match analyse(&controls) {
+        Ok(analysis) => {
+            let scene = scene(&analysis);
             println!("J = {:?}", scene.jacobian);
             for (key, value) in ReadoutKey::ALL.iter().zip(&scene.readouts) {
                 println!("{}: {value} {}", key.label(), key.unit());
             }
             println!("{}", scene.status);
-            for (spec, description) in PLOTS.iter().zip(&descriptions) {
+            println!("{}", announcement(&analysis));
+            for (spec, description) in PLOTS.iter().zip(descriptions(&analysis)) {
                 println!("{}: {description}", spec.title);
             }
         }

@@ -21,7 +21,8 @@ use crate::view::slots::{Action, Slot};
 use crate::view::writer::{DiffWriter, Edits, WrittenValues};
 use crate::view::{Scene, descriptions, scene};
 
-/// How long a change must settle before the live region announces it, ms.
+/// How long a change must settle before the plots' descriptions catch up with it and the live
+/// region announces it, ms.
 pub const ANNOUNCE_DELAY_MS: u32 = 700;
 /// How long Play takes to sweep the whole step, ms: slow enough to follow the arc whatever Δt
 /// is.
@@ -40,8 +41,8 @@ impl Effects {
     pub const PREVENT_DEFAULT: Effects = Effects(2);
     /// Capture the pointer on the event's element and focus it.
     pub const CAPTURE: Effects = Effects(4);
-    /// (Re)start the announcement timer of [`ANNOUNCE_DELAY_MS`], then call
-    /// [`Session::announce`].
+    /// (Re)start the settle timer of [`ANNOUNCE_DELAY_MS`], then call [`Session::announce`],
+    /// which writes the plots' descriptions and the announcement.
     pub const ANNOUNCE_LATER: Effects = Effects(8);
     /// Fire `change` on the host with [`Session::state`] as its detail.
     pub const CHANGE: Effects = Effects(16);

@@ -219,6 +219,31 @@ fn a_first_frame_in_another_state_than_the_markup_writes_its_descriptions_at_onc
 }
 
 #[test]
+fn the_markup_carries_each_plots_description() {
+    // A session takes the rendered descriptions as written, so markup without them would leave
+    // the plots undescribed until the first change had settled.
+    let options = MarkupOptions {
+        stylesheets: None,
+        share: false,
+        all_parts: false,
+    };
+    let html = markup(&[], &options).expect("renders");
+    for (key, says) in [
+        ("arm", "tip at (1.000, 1.000)"),
+        ("velocity", "speed 0.500 m/s"),
+        ("convergence", "the local slope is 2.00"),
+        ("detail", "4.999 mm (0.004999 m)"),
+    ] {
+        let at = html
+            .find(&format!("id=\"description-{key}\""))
+            .unwrap_or_else(|| panic!("no description element for {key}"));
+        let text = &html[at..];
+        let text = &text[text.find('>').expect("opened") + 1..text.find("</p>").expect("closed")];
+        assert!(text.contains(says), "{key}: {text}");
+    }
+}
+
+#[test]
 fn copying_a_link_falls_back_to_a_selected_field_where_the_page_refuses() {
     let mut session = hydrated(&[], None);
     session.frame(0.0);

@@ -223,6 +223,7 @@ const DIGIT_PAIRS: &[u8; 200] = b"\
 /// Writes the two digits of `pair`, below 100, at `start`.
 #[inline(always)]
 fn put_pair(buffer: &mut [u8; FixedText::CAPACITY], start: usize, pair: u8) {
+    // `% 100` changes nothing for a pair, and tells the compiler the index is in the table.
     let at = 2 * usize::from(pair % 100);
     buffer[start] = DIGIT_PAIRS[at];
     buffer[start + 1] = DIGIT_PAIRS[at + 1];

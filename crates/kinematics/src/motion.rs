@@ -26,13 +26,23 @@ pub struct Pose {
 ///
 /// `time` must be finite and not negative; angles that overflow are refused.
 pub fn pose_at(arm: &Arm, q: Angles, rates: JointRates, time: f64) -> Result<Pose, InputError> {
+    let angles = angles_at(q, rates, time)?;
+    let (elbow, tip) = joint_positions(arm, angles);
+    Ok(Pose { angles, elbow, tip })
+}
+
+/// The tip of [`pose_at`] alone, without the elbow's trigonometry.
+pub fn tip_at(arm: &Arm, q: Angles, rates: JointRates, time: f64) -> Result<DVec2, InputError> {
+    Ok(tip_position(arm, angles_at(q, rates, time)?))
+}
+
+/// The joint angles `time` seconds after `q` with `rates` held.
+fn angles_at(q: Angles, rates: JointRates, time: f64) -> Result<Angles, InputError> {
     require_finite(Quantity::Duration, time)?;
     if time < 0.0 {
         return Err(InputError::NegativeDuration { value: time });
     }
-    let angles = q.moved_by(rates.to_vec() * time)?;
-    let (elbow, tip) = joint_positions(arm, angles);
-    Ok(Pose { angles, elbow, tip })
+    q.moved_by(rates.to_vec() * time)
 }
 
 /// `count` tip positions at evenly spaced times from 0 to `duration`, both

@@ -268,3 +268,59 @@ fn the_inline_text_is_the_same_as_the_string() {
         assert_eq!(fixed_text(value, 3).as_str(), fixed(value, 3));
     }
 }
+
+/// The formatter's own rounding, with the digits written by the standard library: an oracle for
+/// the digit writing alone, which works two digits at a time.
+fn rounded_by_the_same_rule(value: f64, decimals: u8) -> String {
+    let decimals = decimals.min(MAX_DECIMALS);
+    let scale = 10u64.pow(u32::from(decimals));
+    let magnitude = value.abs();
+    let whole_part = magnitude.trunc();
+    let scaled = (magnitude - whole_part) * scale as f64;
+    let mut fraction = scaled.trunc() as u64 + u64::from(scaled - scaled.trunc() >= 0.5);
+    let mut whole = whole_part as u64;
+    if fraction >= scale {
+        whole += 1;
+        fraction -= scale;
+    }
+    let sign = if (whole != 0 || fraction != 0) && value < 0.0 {
+        "-"
+    } else {
+        ""
+    };
+    match decimals {
+        0 => format!("{sign}{whole}"),
+        _ => format!(
+            "{sign}{whole}.{fraction:0width$}",
+            width = usize::from(decimals)
+        ),
+    }
+}
+
+#[test]
+fn digits_of_many_values_are_written_in_their_places() {
+    // A fixed xorshift sequence: magnitudes spread over every order up to 10¹⁵, both signs.
+    let mut state = 0x9E37_79B9_7F4A_7C15_u64;
+    let mut next = move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        state
+    };
+    for _ in 0..100_000 {
+        let mantissa = (next() >> 11) as f64 / (1u64 << 53) as f64;
+        let exponent = (next() % 26) as i32 - 10;
+        let sign = if next() % 2 == 0 { 1.0 } else { -1.0 };
+        let value = sign * mantissa * 10f64.powi(exponent);
+        if value.abs() >= 1e15 {
+            continue;
+        }
+        for decimals in 0..=MAX_DECIMALS {
+            assert_eq!(
+                fixed(value, decimals),
+                rounded_by_the_same_rule(value, decimals),
+                "{value:e} at {decimals}"
+            );
+        }
+    }
+}

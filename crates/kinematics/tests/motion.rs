@@ -7,7 +7,7 @@ mod support;
 
 use kinematics::{
     Arm, DVec2, InputError, JointRates, MAX_PATH_POINTS, elbow_position, finite_step, pose_at,
-    tip_path, tip_position, tip_velocity,
+    tip_at, tip_path, tip_position, tip_velocity,
 };
 use support::{
     angle_samples, arms, assert_close, default_angles, default_rates, rate_samples, straight,
@@ -25,6 +25,12 @@ fn the_path_runs_from_the_tip_to_the_exact_step() {
                 assert_eq!(path[8], step.exact, "{q:?} {rates:?}");
                 // The scrubbed pose at the end is the same point, bit for bit.
                 assert_eq!(pose_at(&arm, q, rates, 0.2).unwrap().tip, step.exact);
+                for time in [0.0, 0.05, 0.2] {
+                    assert_eq!(
+                        tip_at(&arm, q, rates, time),
+                        pose_at(&arm, q, rates, time).map(|pose| pose.tip)
+                    );
+                }
             }
         }
     }
@@ -113,6 +119,7 @@ fn counts_and_durations_at_the_edges() {
         let error = tip_path(&arm, q, rates, bad, 5).unwrap_err();
         assert_eq!(error.quantity(), kinematics::Quantity::Duration);
         assert!(pose_at(&arm, q, rates, bad).is_err());
+        assert!(tip_at(&arm, q, rates, bad).is_err());
     }
     let fast = JointRates::new(f64::MAX, f64::MAX).unwrap();
     assert!(matches!(

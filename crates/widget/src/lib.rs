@@ -204,7 +204,7 @@ impl Widget {
         effects.bits()
     }
 
-    /// The announcement timer fired.
+    /// The settle timer fired: the plots' descriptions and the announcement catch up.
     pub fn announce(&self) {
         self.session.borrow_mut().announce();
         let session = self.session.borrow();
@@ -218,7 +218,7 @@ impl Widget {
         self.session.borrow_mut().copied(copied).bits()
     }
 
-    /// How long a change must settle before the live region announces it, ms.
+    /// How long a change must settle before the descriptions and the announcement follow, ms.
     #[wasm_bindgen(js_name = announceDelay)]
     pub fn announce_delay(&self) -> u32 {
         experiment::session::ANNOUNCE_DELAY_MS

@@ -10,7 +10,7 @@ mod manipulation;
 use kinematics::{
     Angles, Arm, Contributions, DMat2, DVec2, ErrorSample, FiniteStep, InputError, JointRates,
     LocalSlope, Pose, Singularity, VelocityEllipse, contributions, error_floor, finite_step,
-    jacobian, joint_positions, local_slope, pose_at, singularity, tip_position, velocity_ellipse,
+    jacobian, joint_positions, local_slope, pose_at, singularity, tip_at, velocity_ellipse,
 };
 
 pub use figures::{Contributions as FigureContributions, Figures};
@@ -320,9 +320,7 @@ fn motion(
     for (index, point) in path.iter_mut().enumerate() {
         // At the last index the factor is exactly 1, so the path ends on the
         // exact step bit for bit.
-        // The tip alone, as `pose_at` would place it, without the elbow it also works out.
-        let time = duration * (index as f64 / last);
-        *point = tip_position(arm, angles.moved_by(rates.to_vec() * time)?);
+        *point = tip_at(arm, angles, rates, duration * (index as f64 / last))?;
     }
     Ok(Motion {
         time,

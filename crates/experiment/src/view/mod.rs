@@ -1,7 +1,8 @@
 //! Layer 4, the views: everything the widget shows for one analysed state, in screen terms.
 //! One module per plot, owning all of its marks; the readouts and the status sentence; the
 //! interactions' panels; the share snippets; the fixed numbering of the elements that change
-//! ([`slots`]), every value in one fixed order ([`outputs`]), the markup that renders them and
+//! ([`slots`]), every value in one fixed order ([`outputs`]: the scene's values on every frame,
+//! the plots' descriptions apart, once a change has settled), the markup that renders them and
 //! the writer that sends only what changed.
 
 pub mod markup;
@@ -22,7 +23,8 @@ use panels::{PanelsScene, panels_scene};
 use plot::PlotScene;
 use readouts::{ReadoutKey, jacobian_cells, readouts, status_sentence};
 
-/// Everything the experiment shows for one state.
+/// What the experiment shows for one state on every frame: everything but the plots' text
+/// descriptions and the live region's announcement, which wait for a change to settle.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Scene {
     /// The Jacobian entries: rows x, y; columns q₁, q₂.

@@ -1,6 +1,7 @@
 //! Every value the widget shows, in one fixed order, each addressed by its element's slot and
-//! the property it lands in. The markup renders these values into the page; the widget writes
-//! only those that changed since it last looked.
+//! the property it lands in: [`walk`] for the scene, on every frame, and [`walk_descriptions`]
+//! for the plots' descriptions, which wait for a change to settle. The markup renders both into
+//! the page; the widget writes only the values that changed since it last looked.
 //!
 //! The order never depends on the state, only on the parts an embedder asked for, so the n-th
 //! value of one update can be compared with the n-th of the last.

@@ -9,7 +9,7 @@ use std::rc::Rc;
 use kinematics::DVec2;
 use kinematics::format::{fixed_text, pair_text};
 
-use super::axes::axes_marks;
+use super::axes::{AXES_MARKS, axes_marks};
 use super::path::{PathSink, SvgPath, arrow_marks};
 use super::{
     EXACT_ENTRY, LINEAR_ENTRY, LegendEntry, Mark, PlotScene, PlotSpec, Swatch, Tag, is_drawn,
@@ -138,8 +138,8 @@ pub(crate) fn scene(analysis: &Analysis) -> Rc<PlotScene> {
     };
 
     let axes = axes_marks(frame, "x (m)", "y (m)");
-    // Room for every mark up front: the list is extended in parts, and marks are large.
-    let mut marks = Vec::with_capacity(MARKS);
+    // Room for the data's marks up front: the list is extended in parts, and marks are large.
+    let mut marks = Vec::with_capacity(MARKS - AXES_MARKS);
     marks.extend([
         Mark::new("reach", Tag::Circle, "mark-reach")
             .attr("cx", px(shoulder.x))

@@ -11,6 +11,10 @@ use crate::analysis::{Frame, INNER, MAX_TICKS};
 use crate::memo::{Memo, memoised};
 use crate::view::plot::path::{PathSink, SvgPath};
 
+/// The number of the axes' marks: the frame, the grid and the axes, the tick labels of both
+/// axes, and the two axis labels.
+pub(crate) const AXES_MARKS: usize = 3 + 2 * MAX_TICKS + 2;
+
 /// Keys of the tick-label marks, so every frame has the same marks.
 const X_TICK_KEYS: [&str; MAX_TICKS] = [
     "x-tick-0",
@@ -179,6 +183,7 @@ mod tests {
         let large = axes_marks(Frame::fit(7.0, 1.0), "x", "y");
         let keys = |marks: &[Mark]| marks.iter().map(|mark| mark.key).collect::<Vec<_>>();
         assert_eq!(keys(&small), keys(&large));
-        assert_eq!(small.len(), 27);
+        assert_eq!(small.len(), AXES_MARKS);
+        assert_eq!(AXES_MARKS, 27);
     }
 }

@@ -94,7 +94,7 @@ pub(crate) fn scene(analysis: &Analysis) -> Rc<PlotScene> {
     let tip = frame.to_px(analysis.tip);
     let linear = frame.to_px(step.linear);
     let exact = frame.to_px(step.exact);
-    let tip_inside = is_inside(tip, INSIDE_MARGIN);
+    let tip_inside = is_tip_inside(analysis);
     let moves = analysis.tip.distance(step.linear) > 1e-12;
     let pointing = shown && !tip_inside;
 
@@ -148,7 +148,7 @@ pub(crate) fn scene(analysis: &Analysis) -> Rc<PlotScene> {
         bar.line_to(bar_right + tick);
         bar.into_string()
     };
-    let magnification = frame.scale() / analysis.frames.arm.scale();
+    let magnification = magnification(analysis);
     let [note, note_detail] = note_lines(nothing);
 
     let axes: Rc<[Mark]> = vec![
@@ -160,8 +160,9 @@ pub(crate) fn scene(analysis: &Analysis) -> Rc<PlotScene> {
         Mark::new("grid", Tag::Path, "plot-grid").when(shown, |mark| mark.attr("d", grid(&frame))),
     ]
     .into();
-    // Room for every mark up front: the list is extended in parts, and marks are large.
-    let mut marks = Vec::with_capacity(MARKS);
+    // Room for the data's marks up front (the frame and the grid are the other two): the list
+    // is extended in parts, and marks are large.
+    let mut marks = Vec::with_capacity(MARKS - 2);
     marks.extend([
         Mark::new("path-exact", Tag::Path, "mark-path-exact")
             .when(shown, |mark| mark.attr("d", exact_path())),
@@ -252,6 +253,16 @@ fn nothing_to_magnify(analysis: &Analysis) -> Option<Nothing> {
     }
 }
 
+/// True when the current tip is drawn in the close-up rather than pointed at.
+fn is_tip_inside(analysis: &Analysis) -> bool {
+    is_inside(analysis.frames.detail.to_px(analysis.tip), INSIDE_MARGIN)
+}
+
+/// How many times the arm plot's scale the close-up is drawn at.
+fn magnification(analysis: &Analysis) -> f64 {
+    analysis.frames.detail.scale() / analysis.frames.arm.scale()
+}
+
 /// True when the linear prediction moves the tip by less than a quarter of the step error: the
 /// starting velocity is all but zero, and the close-up cannot set the two apart at a scale that
 /// also holds the gap.
@@ -282,8 +293,8 @@ fn note_lines(nothing: Option<Nothing>) -> [&'static str; 2] {
 pub(crate) fn description(analysis: &Analysis) -> String {
     let step = &analysis.step;
     let nothing = nothing_to_magnify(analysis);
-    let tip_inside = is_inside(analysis.frames.detail.to_px(analysis.tip), INSIDE_MARGIN);
-    let magnification = analysis.frames.detail.scale() / analysis.frames.arm.scale();
+    let tip_inside = is_tip_inside(analysis);
+    let magnification = magnification(analysis);
     let opening = "Close-up of the end of the step";
     match nothing {
         Some(Nothing::NoStep) => {

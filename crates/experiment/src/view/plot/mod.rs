@@ -159,8 +159,8 @@ impl Mark {
     }
 
     /// The mark with one more attribute.
-    // Inlined: a mark passes through a call per attribute otherwise, copied whole each time
-    // (8k instructions per view update; 0.9 KB gzip of module).
+    // Inlined even in the size-optimised module: otherwise a mark passes through a call per
+    // attribute, copied whole each time, and a plot makes some hundreds of such calls.
     #[inline(always)]
     pub fn attr(mut self, name: &'static str, value: impl Into<PlotText>) -> Mark {
         self.attrs.push((name, value.into()));

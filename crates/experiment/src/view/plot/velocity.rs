@@ -8,7 +8,7 @@ use std::rc::Rc;
 use kinematics::format::{fixed_text, pair_text};
 use kinematics::{DVec2, Singularity};
 
-use super::axes::axes_marks;
+use super::axes::{AXES_MARKS, axes_marks};
 use super::path::arrow_marks;
 use super::{LegendEntry, Mark, PlotScene, PlotSpec, Swatch, Tag, is_drawn, point_row, px};
 use crate::analysis::{Analysis, Frame};
@@ -59,17 +59,12 @@ pub const SPEC: PlotSpec = PlotSpec {
 
 /// Draws the velocity plot for a state.
 pub(crate) fn scene(analysis: &Analysis) -> Rc<PlotScene> {
-    let contributions = &analysis.contributions;
-    let vectors = [
-        contributions.shoulder,
-        contributions.elbow,
-        analysis.velocity,
-    ];
+    let vectors = vectors(analysis);
     let frame = analysis.frames.velocity;
 
     let axes = axes_marks(frame, "vₓ (m/s)", "vᵧ (m/s)");
-    // Room for every mark up front: the list is extended in parts, and marks are large.
-    let mut marks = Vec::with_capacity(MARKS);
+    // Room for the data's marks up front: the list is extended in parts, and marks are large.
+    let mut marks = Vec::with_capacity(MARKS - AXES_MARKS);
     let null_space = null_space(analysis);
     marks.extend(null_space_marks(&frame, null_space));
     marks.extend(request_marks(analysis, &frame));
@@ -109,12 +104,7 @@ pub(crate) fn scene(analysis: &Analysis) -> Rc<PlotScene> {
 
 /// The velocity plot's text description, for readers who cannot see it.
 pub(crate) fn description(analysis: &Analysis) -> String {
-    let contributions = &analysis.contributions;
-    let vectors = [
-        contributions.shoulder,
-        contributions.elbow,
-        analysis.velocity,
-    ];
+    let vectors = vectors(analysis);
     let frame = analysis.frames.velocity;
     let null_space = null_space(analysis);
     let describe = |vector: DVec2| {
@@ -144,6 +134,16 @@ pub(crate) fn description(analysis: &Analysis) -> String {
     }
     description.push_str(&request_description(analysis));
     description
+}
+
+/// The three arrows' vectors: the shoulder's contribution, the elbow's, and their sum.
+fn vectors(analysis: &Analysis) -> [DVec2; 3] {
+    let contributions = &analysis.contributions;
+    [
+        contributions.shoulder,
+        contributions.elbow,
+        analysis.velocity,
+    ]
 }
 
 /// The null-space rates and the one reachable direction, at a singular pose with the overlay on.
