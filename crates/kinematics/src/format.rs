@@ -372,31 +372,26 @@ mod tests {
         assert_eq!(fixed(1.0, 200), "1.000000000");
     }
 
-    #[test]
-    fn last_digit_split_is_exact_across_the_u32_boundary() {
-        for number in (0..100_000u64)
+    /// Numbers either side of 2³², where the splits change from a multiply to a division.
+    fn around_the_u32_boundary() -> impl Iterator<Item = u64> {
+        (0..100_000u64)
             .chain((u64::from(u32::MAX) - 100_000)..=(u64::from(u32::MAX) + 100_000))
             .chain([999_999_999_999_999, u64::MAX])
-        {
-            assert_eq!(
-                split_last_digit(number),
-                (number / 10, (number % 10) as u8),
-                "{number}"
-            );
+    }
+
+    #[test]
+    fn last_digit_split_is_exact_across_the_u32_boundary() {
+        for number in around_the_u32_boundary() {
+            let expected = (number / 10, (number % 10) as u8);
+            assert_eq!(split_last_digit(number), expected, "{number}");
         }
     }
 
     #[test]
     fn last_pair_split_is_exact_across_the_u32_boundary() {
-        for number in (0..100_000u64)
-            .chain((u64::from(u32::MAX) - 100_000)..=(u64::from(u32::MAX) + 100_000))
-            .chain([999_999_999_999_999, u64::MAX])
-        {
-            assert_eq!(
-                split_last_pair(number),
-                (number / 100, (number % 100) as u8),
-                "{number}"
-            );
+        for number in around_the_u32_boundary() {
+            let expected = (number / 100, (number % 100) as u8);
+            assert_eq!(split_last_pair(number), expected, "{number}");
         }
         for pair in 0..100u8 {
             let mut buffer = [0; FixedText::CAPACITY];

@@ -76,14 +76,33 @@ const EXACT_HALF: f64 = 3.5;
 /// Half the arms of the target's cross, in user units.
 const TARGET_HALF: f64 = 8.0;
 
+/// Which of the arm plot's overlays are drawn, as its marks and its description both need.
+struct Overlaid {
+    show_ellipse: bool,
+    show_motion: bool,
+    /// The motion overlay is on and the arm is drawn part of the way through the step.
+    moved: bool,
+}
+
+fn overlaid(analysis: &Analysis) -> Overlaid {
+    let overlays = analysis.options.overlays;
+    let show_motion = overlays.contains(Overlay::Motion);
+    Overlaid {
+        show_ellipse: overlays.contains(Overlay::Ellipse),
+        show_motion,
+        moved: show_motion && analysis.options.motion_fraction() > 0.0,
+    }
+}
+
 /// Draws the arm plot for a state.
 pub(crate) fn scene(analysis: &Analysis) -> Rc<PlotScene> {
     let step = &analysis.step;
-    let overlays = analysis.options.overlays;
-    let show_ellipse = overlays.contains(Overlay::Ellipse);
-    let show_motion = overlays.contains(Overlay::Motion);
+    let Overlaid {
+        show_ellipse,
+        show_motion,
+        moved,
+    } = overlaid(analysis);
     let motion = &analysis.motion;
-    let moved = show_motion && analysis.options.motion_fraction() > 0.0;
     let (elbow_now, tip_now) = if show_motion {
         (motion.pose.elbow, motion.pose.tip)
     } else {
@@ -211,11 +230,12 @@ pub(crate) fn scene(analysis: &Analysis) -> Rc<PlotScene> {
 /// The arm plot's text description, for readers who cannot see it.
 pub(crate) fn description(analysis: &Analysis) -> String {
     let step = &analysis.step;
-    let overlays = analysis.options.overlays;
-    let show_ellipse = overlays.contains(Overlay::Ellipse);
-    let show_motion = overlays.contains(Overlay::Motion);
+    let Overlaid {
+        show_ellipse,
+        show_motion,
+        moved,
+    } = overlaid(analysis);
     let motion = &analysis.motion;
-    let moved = show_motion && analysis.options.motion_fraction() > 0.0;
     let ellipse = &analysis.ellipse;
     let frame = analysis.frames.arm;
     let mut description = format!(
