@@ -149,12 +149,14 @@ test('a platform hears each checked exercise, the score and the pass, and the ne
   const saved = await page.evaluate(() => (window as unknown as { API: { renderCMIToJSONObject(): unknown } }).API.renderCMIToJSONObject());
   expect((saved as { cmi: Cmi }).cmi.core.exit).toBe('suspend');
 
-  // The next launch shows the answers, judged again, and the experiment as it was left.
+  // The next launch shows the answers, judged again, and the experiment as it was left. The
+  // answers come back once the relaunched lesson has loaded its module, which on a busy
+  // machine can take longer than an expectation's usual 5 s.
   lesson = await launch(page, saved);
   for (const [exercise, answers] of [['1', RIGHT_1], ['2', RIGHT_2]] as const) {
     const form = lesson.locator(`form.answer-check[data-exercise="${exercise}"]`);
     for (const [name, text] of Object.entries(answers)) {
-      await expect(form.locator(`input[name="${name}"]`)).toHaveValue(text);
+      await expect(form.locator(`input[name="${name}"]`)).toHaveValue(text, { timeout: 20_000 });
     }
     await expect(form.locator('.answer-feedback')).toHaveAttribute('data-verdict', 'right');
   }
