@@ -688,7 +688,7 @@ impl Session {
         self.edits.unpacked()
     }
 
-    /// The announcement timer fired: the plots' descriptions catch up with the settled state,
+    /// The settle timer fired: the plots' descriptions catch up with the settled state,
     /// and the live region says its velocity and rank, once. Apply [`Session::edits`] after.
     pub fn announce(&mut self) {
         self.edits.clear();

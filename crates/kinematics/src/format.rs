@@ -43,12 +43,7 @@ pub fn fixed(value: f64, decimals: u8) -> String {
 /// Appends `value` with `decimals` digits after the point to `out`.
 /// See [`fixed`] for the rules.
 pub fn write_fixed(out: &mut String, value: f64, decimals: u8) {
-    let mut buffer = [0; FixedText::CAPACITY];
-    match write_digits(value, decimals, &mut buffer) {
-        // Only ASCII digits, the point and the sign are written, so this never falls back.
-        Ok(start) => out.push_str(std::str::from_utf8(&buffer[start..]).unwrap_or_default()),
-        Err(word) => out.push_str(word),
-    }
+    out.push_str(&fixed_text(value, decimals));
 }
 
 /// Appends `value` with `decimals` digits after the point to a byte buffer: for a text built from
@@ -185,8 +180,9 @@ fn write_digits(
         left -= 2;
     }
     if left == 1 {
+        // One digit is left of the fraction.
         start -= 1;
-        buffer[start] = b'0' + split_last_digit(fraction).1;
+        buffer[start] = b'0' + fraction as u8;
     }
     if decimals > 0 {
         start -= 1;
@@ -229,8 +225,9 @@ fn put_pair(buffer: &mut [u8; FixedText::CAPACITY], start: usize, pair: u8) {
     buffer[start + 1] = DIGIT_PAIRS[at + 1];
 }
 
-/// `number / 100` and its last two decimal digits, by a multiply and a shift below 2³² (exact
-/// there: 0x51EB_851F / 2³⁷ is 1/100 to within 2⁻³⁷), as [`split_last_digit`] does for one.
+/// `number / 100` and its last two decimal digits. Below 2³² by a multiply and a shift, which is
+/// exact there (0x51EB_851F / 2³⁷ is 1/100 to within 2⁻³⁷): the module is built for size, and at
+/// that setting the compiler keeps a 64-bit division instruction, tens of cycles, per pair.
 #[inline(always)]
 fn split_last_pair(number: u64) -> (u64, u8) {
     let rest = if number <= u64::from(u32::MAX) {
@@ -239,19 +236,6 @@ fn split_last_pair(number: u64) -> (u64, u8) {
         number / 100
     };
     (rest, (number - rest * 100) as u8)
-}
-
-/// `number / 10` and its last decimal digit. Below 2³² by a multiply and a shift, which is exact
-/// there (0xCCCC_CCCD / 2³⁵ is 1/10 to within 2⁻³⁵): the module is built for size, and at that
-/// setting the compiler keeps a 64-bit division instruction per digit, tens of cycles each.
-#[inline(always)]
-fn split_last_digit(number: u64) -> (u64, u8) {
-    let rest = if number <= u64::from(u32::MAX) {
-        (number * 0xCCCC_CCCD) >> 35
-    } else {
-        number / 10
-    };
-    (rest, (number - rest * 10) as u8)
 }
 
 /// Formats a 2-vector as "(x, y)" with `decimals` digits each.
@@ -372,19 +356,11 @@ mod tests {
         assert_eq!(fixed(1.0, 200), "1.000000000");
     }
 
-    /// Numbers either side of 2³², where the splits change from a multiply to a division.
+    /// Numbers either side of 2³², where the split changes from a multiply to a division.
     fn around_the_u32_boundary() -> impl Iterator<Item = u64> {
         (0..100_000u64)
             .chain((u64::from(u32::MAX) - 100_000)..=(u64::from(u32::MAX) + 100_000))
             .chain([999_999_999_999_999, u64::MAX])
-    }
-
-    #[test]
-    fn last_digit_split_is_exact_across_the_u32_boundary() {
-        for number in around_the_u32_boundary() {
-            let expected = (number / 10, (number % 10) as u8);
-            assert_eq!(split_last_digit(number), expected, "{number}");
-        }
     }
 
     #[test]

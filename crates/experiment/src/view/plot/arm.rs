@@ -78,32 +78,28 @@ const TARGET_HALF: f64 = 8.0;
 
 /// Which of the arm plot's overlays are drawn, as its marks and its description both need.
 struct Overlaid {
-    show_ellipse: bool,
-    show_motion: bool,
+    ellipse: bool,
+    motion: bool,
     /// The motion overlay is on and the arm is drawn part of the way through the step.
     moved: bool,
 }
 
 fn overlaid(analysis: &Analysis) -> Overlaid {
     let overlays = analysis.options.overlays;
-    let show_motion = overlays.contains(Overlay::Motion);
+    let motion = overlays.contains(Overlay::Motion);
     Overlaid {
-        show_ellipse: overlays.contains(Overlay::Ellipse),
-        show_motion,
-        moved: show_motion && analysis.options.motion_fraction() > 0.0,
+        ellipse: overlays.contains(Overlay::Ellipse),
+        motion,
+        moved: motion && analysis.options.motion_fraction() > 0.0,
     }
 }
 
 /// Draws the arm plot for a state.
 pub(crate) fn scene(analysis: &Analysis) -> Rc<PlotScene> {
     let step = &analysis.step;
-    let Overlaid {
-        show_ellipse,
-        show_motion,
-        moved,
-    } = overlaid(analysis);
+    let shown = overlaid(analysis);
     let motion = &analysis.motion;
-    let (elbow_now, tip_now) = if show_motion {
+    let (elbow_now, tip_now) = if shown.motion {
         (motion.pose.elbow, motion.pose.tip)
     } else {
         (analysis.elbow, analysis.tip)
@@ -165,55 +161,61 @@ pub(crate) fn scene(analysis: &Analysis) -> Rc<PlotScene> {
             .attr("cy", px(shoulder.y))
             .attr("r", px(reach * frame.scale())),
         Mark::new("ellipse", Tag::Path, "mark-ellipse")
-            .when(show_ellipse, |mark| mark.attr("d", ellipse_outline())),
+            .when(shown.ellipse, |mark| mark.attr("d", ellipse_outline())),
         line(
-            show_ellipse,
+            shown.ellipse,
             "ellipse-major",
             "mark-ellipse-axis",
             start_tip,
             frame.to_px(analysis.tip + major),
         ),
         line(
-            show_ellipse && !ellipse.is_degenerate(),
+            shown.ellipse && !ellipse.is_degenerate(),
             "ellipse-minor",
             "mark-ellipse-axis",
             start_tip,
             frame.to_px(analysis.tip + minor),
         ),
         line(
-            moved,
+            shown.moved,
             "start-upper-link",
             "mark-ghost",
             shoulder,
             start_elbow,
         ),
         line(
-            moved,
+            shown.moved,
             "start-fore-link",
             "mark-ghost",
             start_elbow,
             start_tip,
         ),
         line(
-            show_motion,
+            shown.motion,
             "path-linear",
             "mark-path-linear",
             start_tip,
             linear,
         ),
         Mark::new("path-exact", Tag::Path, "mark-path-exact")
-            .when(show_motion, |mark| mark.attr("d", exact_path())),
+            .when(shown.motion, |mark| mark.attr("d", exact_path())),
         line(true, "upper-link", "mark-link", shoulder, elbow),
         line(true, "fore-link", "mark-link", elbow, tip),
         circle(true, "shoulder-joint", "mark-joint", shoulder, 5.0),
         circle(true, "elbow-joint", "mark-joint", elbow, 4.0),
-        circle(moved, "start-tip", "mark-start", start_tip, 3.0),
+        circle(shown.moved, "start-tip", "mark-start", start_tip, 3.0),
         // The tip dot is drawn first and larger than the exact square, so a
         // rim of it shows even when the step has not moved the tip.
         circle(true, "tip", "mark-tip", tip, 6.0),
         square("exact", "mark-exact", exact, EXACT_HALF),
         square("linear", "mark-linear", linear, LINEAR_HALF),
-        circle(moved, "linear-now", "mark-linear-now", linear_now, 3.5),
+        circle(
+            shown.moved,
+            "linear-now",
+            "mark-linear-now",
+            linear_now,
+            3.5,
+        ),
     ]);
     marks.extend(interaction_marks(analysis, &frame));
 
@@ -230,11 +232,7 @@ pub(crate) fn scene(analysis: &Analysis) -> Rc<PlotScene> {
 /// The arm plot's text description, for readers who cannot see it.
 pub(crate) fn description(analysis: &Analysis) -> String {
     let step = &analysis.step;
-    let Overlaid {
-        show_ellipse,
-        show_motion,
-        moved,
-    } = overlaid(analysis);
+    let shown = overlaid(analysis);
     let motion = &analysis.motion;
     let ellipse = &analysis.ellipse;
     let frame = analysis.frames.arm;
@@ -250,7 +248,7 @@ pub(crate) fn description(analysis: &Analysis) -> String {
         exact = pair_text(step.exact, 3),
         error = fixed_text(step.error, 6),
     );
-    if show_ellipse {
+    if shown.ellipse {
         let [sigma_major, sigma_minor] = ellipse.singular_values;
         description.push(' ');
         description.push_str(&if ellipse.is_degenerate() {
@@ -271,12 +269,12 @@ pub(crate) fn description(analysis: &Analysis) -> String {
             )
         });
     }
-    if show_motion {
+    if shown.motion {
         description.push_str(
             " The exact tip path runs from the tip to the exact step beside the straight \
              dashed path of the linear prediction.",
         );
-        if moved {
+        if shown.moved {
             description.push_str(&format!(
                 " The arm is drawn {} s into the step, its tip at {} where the linear model \
                  says {}; the arm at the start is drawn faint.",
