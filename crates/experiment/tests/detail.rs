@@ -230,7 +230,7 @@ fn no_text_is_empty_or_nan() {
                 assert!(!value.contains("NaN"), "{} {name}={value:?}", mark.key);
             }
         }
-        for cell in plot.table.iter().flatten() {
+        for cell in plot.table.iter() {
             assert!(!cell.is_empty() && !cell.contains("NaN"), "{cell}");
         }
     }

@@ -427,7 +427,7 @@ fn figure(html: &mut Html<'_>, plot: PlotKey, scene: &Scene, with_interactions: 
     }
     html.out.push_str("</tr></thead><tbody>");
     let columns = spec.table_columns.len();
-    for (index, _) in plot_scene.table.iter().flatten().enumerate() {
+    for (index, _) in plot_scene.table.iter().enumerate() {
         if index % columns == 0 {
             html.out.push_str("<tr>");
         }

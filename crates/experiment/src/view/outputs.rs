@@ -305,7 +305,7 @@ fn plot_values(plot: PlotKey, scene: &Rc<PlotScene>, out: &mut impl Outputs) {
         let visibility = (!mark.visible).then_some("hidden");
         out.put(slot, Property::Attribute("visibility"), visibility);
     }
-    for (index, cell) in scene.table.iter().flatten().enumerate() {
+    for (index, cell) in scene.table.iter().enumerate() {
         out.put(
             Slot::TableCell(plot, index as u16),
             Property::Text,

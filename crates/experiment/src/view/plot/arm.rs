@@ -13,7 +13,7 @@ use super::axes::{AXES_MARKS, axes_marks};
 use super::path::{PathSink, SvgPath, arrow_marks};
 use super::{
     EXACT_ENTRY, LINEAR_ENTRY, LegendEntry, Mark, PlotScene, PlotSpec, Swatch, Tag, is_drawn,
-    point_row, px,
+    point_table, px,
 };
 use crate::analysis::{Analysis, ELLIPSE_SECONDS, Frame};
 use crate::spec::{Interaction, Overlay, PlotKey};
@@ -219,13 +219,16 @@ pub(crate) fn scene(analysis: &Analysis) -> Rc<PlotScene> {
     ]);
     marks.extend(interaction_marks(analysis, &frame));
 
-    let table = vec![
-        point_row("Shoulder", DVec2::ZERO),
-        point_row("Elbow", analysis.elbow),
-        point_row("Current tip", analysis.tip),
-        point_row("Linear prediction", step.linear),
-        point_row("Exact step", step.exact),
-    ];
+    let table = point_table(
+        [
+            ("Shoulder", DVec2::ZERO),
+            ("Elbow", analysis.elbow),
+            ("Current tip", analysis.tip),
+            ("Linear prediction", step.linear),
+            ("Exact step", step.exact),
+        ],
+        3,
+    );
     Rc::new(PlotScene { axes, marks, table })
 }
 

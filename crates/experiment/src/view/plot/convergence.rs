@@ -178,20 +178,17 @@ fn draw(input: &Input) -> PlotScene {
     ]);
 
     // The decades, then the current step, read off the same curve.
-    let mut table: Vec<Vec<PlotText>> = [0.001, 0.01, 0.1, 1.0]
-        .iter()
-        .map(|&at| {
-            let nearest = samples
-                .iter()
-                .min_by(|a, b| (a.duration - at).abs().total_cmp(&(b.duration - at).abs()));
-            let error = nearest.map_or(0.0, |sample| sample.error);
-            vec![fixed_text(at, 3).into(), error_text(error).into()]
-        })
-        .collect();
-    table.push(vec![
-        format!("{duration_text} (current)").into(),
-        error_text(error).into(),
-    ]);
+    let mut table: Vec<PlotText> = Vec::with_capacity(2 * TABLE_ROWS);
+    for at in [0.001, 0.01, 0.1, 1.0] {
+        let nearest = samples
+            .iter()
+            .min_by(|a, b| (a.duration - at).abs().total_cmp(&(b.duration - at).abs()));
+        let error = nearest.map_or(0.0, |sample| sample.error);
+        table.push(fixed_text(at, 3).into());
+        table.push(error_text(error).into());
+    }
+    table.push(format!("{duration_text} (current)").into());
+    table.push(error_text(error).into());
     PlotScene { axes, marks, table }
 }
 

@@ -10,7 +10,7 @@ use kinematics::format::{fixed_text, pair_text};
 
 use super::path::{PathSink, SvgPath, arrow_marks};
 use super::{
-    EXACT_ENTRY, LINEAR_ENTRY, LegendEntry, Mark, PlotScene, PlotSpec, Swatch, Tag, decimal_row, px,
+    EXACT_ENTRY, LINEAR_ENTRY, LegendEntry, Mark, PlotScene, PlotSpec, Swatch, Tag, point_table, px,
 };
 use crate::analysis::{Analysis, DETAIL_THRESHOLD, DetailFrame, INNER, LEFT, TOP};
 use crate::spec::PlotKey;
@@ -229,13 +229,15 @@ pub(crate) fn scene(analysis: &Analysis) -> Rc<PlotScene> {
         }),
     ]);
 
-    let row = |label: &'static str, point: DVec2| decimal_row(label, point, 6);
-    let table = vec![
-        row("Current tip", analysis.tip),
-        row("Linear prediction", step.linear),
-        row("Exact step", step.exact),
-        row("Centre of the close-up", frame.centre),
-    ];
+    let table = point_table(
+        [
+            ("Current tip", analysis.tip),
+            ("Linear prediction", step.linear),
+            ("Exact step", step.exact),
+            ("Centre of the close-up", frame.centre),
+        ],
+        6,
+    );
     Rc::new(PlotScene { axes, marks, table })
 }
 

@@ -258,9 +258,10 @@ pub struct PlotScene {
     pub axes: Rc<[Mark]>,
     /// The marks of the data, drawn over the axes.
     pub marks: Vec<Mark>,
-    /// The plotted values as table rows, a header cell then one cell per
-    /// column of [`PlotSpec::table_columns`]; always the same number of rows.
-    pub table: Vec<Vec<PlotText>>,
+    /// The plotted values as the cells of a table, row by row: each row is a header cell then a
+    /// cell for each further column of [`PlotSpec::table_columns`]; always the same number of
+    /// rows. One list rather than one per row: a row would be an allocation of its own.
+    pub table: Vec<PlotText>,
 }
 
 impl PlotScene {
@@ -335,23 +336,21 @@ pub fn description(plot: PlotKey, analysis: &Analysis) -> String {
     }
 }
 
-/// A table row for a point or vector: its name, then x and y to three decimals.
-pub(crate) fn point_row(label: &'static str, point: kinematics::DVec2) -> Vec<PlotText> {
-    decimal_row(label, point, 3)
-}
-
-/// A table row for a point: its name, then x and y to `decimals` decimals.
-pub(crate) fn decimal_row(
-    label: &'static str,
-    point: kinematics::DVec2,
+/// A plot's table cells (see [`PlotScene::table`]) for rows of a name and a point: the name,
+/// then x and y to `decimals` decimals. Cells are pushed one by one: a row gathered first and then
+/// moved into the list costs more than the allocation it saves.
+pub(crate) fn point_table<const ROWS: usize>(
+    rows: [(&'static str, kinematics::DVec2); ROWS],
     decimals: u8,
 ) -> Vec<PlotText> {
     use kinematics::format::fixed_text;
-    vec![
-        label.into(),
-        fixed_text(point.x, decimals).into(),
-        fixed_text(point.y, decimals).into(),
-    ]
+    let mut cells = Vec::with_capacity(3 * ROWS);
+    for (label, point) in rows {
+        cells.push(PlotText::Static(label));
+        cells.push(PlotText::Number(fixed_text(point.x, decimals)));
+        cells.push(PlotText::Number(fixed_text(point.y, decimals)));
+    }
+    cells
 }
 
 /// A vector is drawn unless both components read as 0.000.

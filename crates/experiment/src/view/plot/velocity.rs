@@ -10,7 +10,7 @@ use kinematics::{DVec2, Singularity};
 
 use super::axes::{AXES_MARKS, axes_marks};
 use super::path::arrow_marks;
-use super::{LegendEntry, Mark, PlotScene, PlotSpec, Swatch, Tag, is_drawn, point_row, px};
+use super::{LegendEntry, Mark, PlotScene, PlotSpec, Swatch, Tag, is_drawn, point_table, px};
 use crate::analysis::{Analysis, Frame};
 use crate::spec::{Interaction, Overlay, PlotKey};
 
@@ -94,11 +94,14 @@ pub(crate) fn scene(analysis: &Analysis) -> Rc<PlotScene> {
             .attr("r", px(2.5)),
     );
 
-    let table = vec![
-        point_row("Shoulder contribution", analysis.contributions.shoulder),
-        point_row("Elbow contribution", analysis.contributions.elbow),
-        point_row("Sum: tip velocity", analysis.velocity),
-    ];
+    let table = point_table(
+        [
+            ("Shoulder contribution", analysis.contributions.shoulder),
+            ("Elbow contribution", analysis.contributions.elbow),
+            ("Sum: tip velocity", analysis.velocity),
+        ],
+        3,
+    );
     Rc::new(PlotScene { axes, marks, table })
 }
 
