@@ -578,8 +578,8 @@ impl Session {
         StateRecord::of(&self.controls, &self.options.manipulation)
     }
 
-    /// The state as (key, value) pairs: `q1`, `q2`, `rate1`, `rate2`, `dt`, then the
-    /// interactions' keys while they are on.
+    /// The state as (key, value) pairs in the registry's order: `q1`, `q2`, `rate1`, `rate2`,
+    /// `dt`, then the interactions' keys while they are on.
     pub fn state(&self) -> Vec<(&'static str, f64)> {
         self.record().entries()
     }

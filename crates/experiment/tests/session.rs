@@ -435,3 +435,34 @@ fn a_short_step_is_shown_to_the_precision_it_was_given() {
         "0.025 s shown somewhere: {texts:?}"
     );
 }
+
+#[test]
+fn the_state_lists_its_keys_by_the_registrys_names_and_order() {
+    let mut session = Session::new(&[("interactions", "all")], None, None, None);
+    let names = |session: &Session| -> Vec<&'static str> {
+        session.state().into_iter().map(|(name, _)| name).collect()
+    };
+    let registry: Vec<&str> = experiment::StateKey::ALL
+        .into_iter()
+        .map(|key| key.name())
+        .filter(|name| *name != "preset")
+        .collect();
+    // No velocity is requested yet, so its two keys are absent and the rest keep their order.
+    let without_request: Vec<&str> = registry
+        .iter()
+        .copied()
+        .filter(|name| !["vx", "vy"].contains(name))
+        .collect();
+    assert_eq!(names(&session), without_request);
+    let request = [
+        ("vx".to_owned(), Field::Number(0.25)),
+        ("vy".to_owned(), Field::Number(-0.5)),
+    ];
+    session.set_state(&request).unwrap();
+    assert_eq!(names(&session), registry);
+    let state = session.state();
+    assert!(
+        state.contains(&("vx", 0.25)) && state.contains(&("vy", -0.5)),
+        "{state:?}"
+    );
+}

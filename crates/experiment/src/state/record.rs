@@ -70,30 +70,32 @@ impl StateRecord {
         }
     }
 
-    /// The record as (key, value) pairs, in the registry's order.
+    /// The value the record holds for a key of the registry, if any: the preset is not part of
+    /// a state, and the interactions' keys only while their interaction is on.
+    pub fn get(&self, key: StateKey) -> Option<f64> {
+        match key {
+            StateKey::Preset => None,
+            StateKey::ShoulderAngle => Some(self.q1),
+            StateKey::ElbowAngle => Some(self.q2),
+            StateKey::ShoulderRate => Some(self.rate1),
+            StateKey::ElbowRate => Some(self.rate2),
+            StateKey::Duration => Some(self.dt),
+            StateKey::UpperLength => self.l1,
+            StateKey::ForeLength => self.l2,
+            StateKey::Damping => self.damping,
+            StateKey::TargetX => self.tx,
+            StateKey::TargetY => self.ty,
+            StateKey::RequestX => self.vx,
+            StateKey::RequestY => self.vy,
+        }
+    }
+
+    /// The record as (key, value) pairs, named and ordered by the registry ([`StateKey::ALL`]).
     pub fn entries(&self) -> Vec<(&'static str, f64)> {
-        let optional = [
-            ("l1", self.l1),
-            ("l2", self.l2),
-            ("damping", self.damping),
-            ("vx", self.vx),
-            ("vy", self.vy),
-            ("tx", self.tx),
-            ("ty", self.ty),
-        ];
-        let mut entries = vec![
-            ("q1", self.q1),
-            ("q2", self.q2),
-            ("rate1", self.rate1),
-            ("rate2", self.rate2),
-            ("dt", self.dt),
-        ];
-        entries.extend(
-            optional
-                .into_iter()
-                .filter_map(|(key, value)| value.map(|value| (key, value))),
-        );
-        entries
+        StateKey::ALL
+            .into_iter()
+            .filter_map(|key| Some((key.name(), self.get(key)?)))
+            .collect()
     }
 }
 
