@@ -34,8 +34,7 @@ fn mark<'a>(plot: &'a PlotScene, key: &str) -> &'a Mark {
 }
 
 fn number(mark: &Mark, name: &str) -> f64 {
-    mark.attrs
-        .iter()
+    mark.attrs()
         .find(|(attribute, _)| *attribute == name)
         .and_then(|(_, value)| value.parse().ok())
         .unwrap_or_else(|| panic!("{} has no number {name}", mark.key))
@@ -43,7 +42,7 @@ fn number(mark: &Mark, name: &str) -> f64 {
 
 /// The centre of a square or a dot.
 fn centre(mark: &Mark) -> DVec2 {
-    if mark.attrs.iter().any(|(name, _)| *name == "cx") {
+    if mark.attrs().any(|(name, _)| name == "cx") {
         DVec2::new(number(mark, "cx"), number(mark, "cy"))
     } else {
         DVec2::new(
@@ -181,7 +180,7 @@ fn the_scale_bar_is_as_long_as_its_label_says() {
             analysis.step.error
         );
         let bar = mark(plot, "scale-bar");
-        let d = bar.attrs[0].1.as_str().to_owned();
+        let d = bar.attrs().next().unwrap().1.as_str().to_owned();
         let xs: Vec<f64> = d
             .split(['M', 'L'])
             .filter_map(|point| point.split_whitespace().next()?.parse().ok())
@@ -226,7 +225,7 @@ fn no_text_is_empty_or_nan() {
                 "{}",
                 mark.text
             );
-            for (name, value) in &mark.attrs {
+            for (name, value) in mark.attrs() {
                 assert!(!value.contains("NaN"), "{} {name}={value:?}", mark.key);
             }
         }

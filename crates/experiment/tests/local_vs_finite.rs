@@ -66,16 +66,14 @@ fn description<'a>(shown: &'a Shown, plot: &str) -> &'a str {
 }
 
 fn number(mark: &Mark, name: &str) -> f64 {
-    mark.attrs
-        .iter()
+    mark.attrs()
         .find(|(key, _)| *key == name)
         .map(|(_, value)| value.parse().expect("numeric attribute"))
         .unwrap_or_else(|| panic!("{} has {name}", mark.key))
 }
 
 fn attr<'a>(mark: &'a Mark, name: &str) -> &'a str {
-    mark.attrs
-        .iter()
+    mark.attrs()
         .find(|(key, _)| *key == name)
         .map(|(_, value)| value.as_str())
         .unwrap_or_else(|| panic!("{} has {name}", mark.key))
@@ -498,7 +496,7 @@ fn overlays_off_hide_their_marks_and_keep_the_same_marks() {
                     .map(|mark| {
                         (
                             mark.key,
-                            mark.attrs.iter().map(|(name, _)| *name).collect::<Vec<_>>(),
+                            mark.attrs().map(|(name, _)| name).collect::<Vec<_>>(),
                         )
                     })
                     .collect::<Vec<_>>()
@@ -536,7 +534,7 @@ fn no_state_shows_nan_or_negative_zero_in_the_new_views() {
                     .chain(plot.all_marks().map(|mark| mark.text.as_str()))
                     .chain(
                         plot.all_marks()
-                            .flat_map(|mark| mark.attrs.iter().map(|(_, v)| v.as_str())),
+                            .flat_map(|mark| mark.attrs().map(|(_, v)| v.as_str())),
                     );
                 for text in texts {
                     assert!(

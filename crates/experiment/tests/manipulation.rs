@@ -56,7 +56,7 @@ fn handle<'a>(scene: &'a Scene, key: &str) -> &'a experiment::view::panels::Hand
 }
 
 fn attr(mark: &Mark, name: &str) -> f64 {
-    let text = &mark.attrs.iter().find(|(n, _)| *n == name).unwrap().1;
+    let text = &mark.attrs().find(|(n, _)| *n == name).unwrap().1;
     text.parse().unwrap()
 }
 

@@ -138,8 +138,7 @@ fn every_mark_stays_inside_its_frame() {
     for plot in &scene.plots {
         let frame = plot.all_marks().find(|mark| mark.key == "frame").unwrap();
         let number = |mark: &experiment::plot::Mark, name: &str| {
-            mark.attrs
-                .iter()
+            mark.attrs()
                 .find(|(key, _)| *key == name)
                 .map(|(_, value)| value.parse::<f64>().unwrap())
         };
@@ -182,7 +181,10 @@ fn ranges_do_not_change_on_every_small_move() {
         let rate = -2.0 + f64::from(step) * 0.05;
         let controls = Controls::default().with(ControlId::ShoulderRate, rate).0;
         let scene = view(&controls).unwrap();
-        let range = mark(&scene, "velocity", "frame").attrs.clone();
+        let range = mark(&scene, "velocity", "frame")
+            .attrs()
+            .map(|(name, value)| (name, value.clone()))
+            .collect::<Vec<_>>();
         let ticks = mark(&scene, "velocity", "x-tick-0").text.clone();
         if last.as_ref() != Some(&(range.clone(), ticks.clone())) {
             changes += 1;
@@ -206,7 +208,7 @@ fn marks_keep_the_same_keys_in_every_state() {
                     .map(|mark| {
                         (
                             mark.key,
-                            mark.attrs.iter().map(|(name, _)| *name).collect::<Vec<_>>(),
+                            mark.attrs().map(|(name, _)| name).collect::<Vec<_>>(),
                         )
                     })
                     .collect::<Vec<_>>()

@@ -296,7 +296,7 @@ fn plot_values(plot: PlotKey, scene: &Rc<PlotScene>, out: &mut impl Outputs) {
     }
     for (index, mark) in scene.all_marks().enumerate() {
         let slot = Slot::Mark(plot, index as u16);
-        for (name, value) in &mark.attrs {
+        for (name, value) in mark.attrs() {
             out.put(slot, Property::Attribute(name), Some(value));
         }
         if mark.tag == super::plot::Tag::Text {

@@ -135,9 +135,9 @@ pub struct Mark {
     pub tag: Tag,
     /// CSS class that gives the mark its colour, dash and shape.
     pub class: &'static str,
-    /// Geometry attributes, in SVG user units. Numbers and the constant values of hidden marks
+    /// Geometry attributes, in SVG user units; none while hidden (see [`Mark::attrs`]). Numbers
     /// cost no allocation of their own.
-    pub attrs: Vec<(&'static str, PlotText)>,
+    attrs: Vec<(&'static str, PlotText)>,
     /// Text content (for [`Tag::Text`]), else empty.
     pub text: String,
     /// False when the mark has nothing to show (a zero vector, an unused tick).
@@ -151,8 +151,9 @@ impl Mark {
             key,
             tag,
             class,
-            // Marks carry their tag's geometry attributes, so this is the one allocation.
-            attrs: Vec::with_capacity(tag.geometry().len()),
+            // The first attribute allocates room for four, every tag's geometry; a mark that
+            // stays hidden allocates nothing.
+            attrs: Vec::new(),
             text: String::new(),
             visible: true,
         }
@@ -178,11 +179,10 @@ impl Mark {
         if visible { self } else { self.blank() }
     }
 
-    /// The mark drawn by `draw` when `shown`; otherwise hidden, with its tag's geometry
-    /// attributes at 0 (paths and point lists empty) and no text. Marks that are off (most of
-    /// the overlays' and interactions' marks, most of the time) then cost no formatting, keep
-    /// their attribute names, and read the same in every state. Browsers log an error for an
-    /// empty length, hence the 0.
+    /// The mark drawn by `draw` when `shown`; otherwise hidden, with no text and its tag's
+    /// geometry at 0 as [`Mark::attrs`] reads it. Marks that are off (most of the overlays' and
+    /// interactions' marks, most of the time) then cost no formatting and no allocation, keep
+    /// their attribute names, and read the same in every state.
     pub fn when(self, shown: bool, draw: impl FnOnce(Mark) -> Mark) -> Mark {
         if shown { draw(self) } else { self.blank() }
     }
@@ -191,19 +191,35 @@ impl Mark {
     #[inline(never)]
     fn blank(mut self) -> Mark {
         self.attrs.clear();
-        self.attrs.extend(self.tag.geometry().iter().map(|&name| {
-            let value = if matches!(name, "d" | "points") {
-                ""
-            } else {
-                "0"
-            };
-            (name, PlotText::Static(value))
-        }));
         Mark {
             text: String::new(),
             visible: false,
             ..self
         }
+    }
+
+    /// The mark's attributes in order: those it was given, or, while hidden, its tag's geometry
+    /// at 0 (empty for path data and point lists), which it does not hold. Browsers log an
+    /// error for an empty length, hence the 0.
+    pub fn attrs(&self) -> impl Iterator<Item = (&'static str, &PlotText)> + '_ {
+        static ZERO: PlotText = PlotText::Static("0");
+        static EMPTY: PlotText = PlotText::Static("");
+        let blank: &[&'static str] = if self.visible {
+            &[]
+        } else {
+            self.tag.geometry()
+        };
+        self.attrs
+            .iter()
+            .map(|(name, value)| (*name, value))
+            .chain(blank.iter().map(|&name| {
+                let value = if matches!(name, "d" | "points") {
+                    &EMPTY
+                } else {
+                    &ZERO
+                };
+                (name, value)
+            }))
     }
 }
 

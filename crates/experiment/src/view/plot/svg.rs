@@ -61,7 +61,7 @@ fn write_mark(out: &mut String, mark: &Mark) {
         " data-mark=\"{}\" class=\"{}\"",
         mark.key, mark.class
     ));
-    for (name, value) in &mark.attrs {
+    for (name, value) in mark.attrs() {
         out.push_str(&format!(" {name}=\"{}\"", escape(value)));
     }
     if !mark.visible {
