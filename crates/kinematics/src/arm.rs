@@ -192,7 +192,7 @@ fn sin_cos(angle: f64) -> (f64, f64) {
 }
 
 /// Unit directions of link 1 (angle q₁) and link 2 (angle q₁ + q₂).
-fn link_directions(q: Angles) -> (DVec2, DVec2) {
+pub(crate) fn link_directions(q: Angles) -> (DVec2, DVec2) {
     let (s1, c1) = sin_cos(q.shoulder);
     let (s2, c2) = sin_cos(q.elbow);
     // The angle-sum identities keep link 2 exact wherever both joints are.
@@ -218,6 +218,11 @@ pub fn elbow_position(arm: &Arm, q: Angles) -> DVec2 {
 #[doc(alias = "forward kinematics")]
 pub fn tip_position(arm: &Arm, q: Angles) -> DVec2 {
     let (upper, fore) = link_directions(q);
+    tip_from_directions(arm, upper, fore)
+}
+
+/// The tip for the links' unit directions, as [`link_directions`] gives them.
+pub(crate) fn tip_from_directions(arm: &Arm, upper: DVec2, fore: DVec2) -> DVec2 {
     upper * arm.upper_len + fore * arm.fore_len
 }
 

@@ -48,7 +48,7 @@ pub use ellipse::{VelocityEllipse, ellipse_of_matrix, singular_values, velocity_
 pub use error::{InputError, Quantity};
 pub use gradient::{LossGradient, loss_gradient};
 pub use inverse::{ElbowBranch, IkSolution, Reach, solve_ik};
-pub use motion::{MAX_PATH_POINTS, Pose, pose_at, tip_at, tip_path};
+pub use motion::{MAX_PATH_POINTS, Pose, pose_at, tip_at, tip_path, tip_path_into};
 pub use resolve::{RateSolution, damped_inverse, pseudoinverse, rates_for_velocity};
 pub use singularity::{Singularity, determinant, rank, singularity};
 pub use step::{FiniteStep, finite_step};

@@ -4,7 +4,9 @@
 
 use glam::DVec2;
 
-use crate::arm::{Angles, Arm, JointRates, joint_positions, tip_position};
+use crate::arm::{
+    Angles, Arm, JointRates, joint_positions, link_directions, tip_from_directions, tip_position,
+};
 use crate::error::{InputError, Quantity, require_finite};
 
 /// The most points [`tip_path`] returns, so a careless count cannot ask for
@@ -59,20 +61,60 @@ pub fn tip_path(
     duration: f64,
     count: usize,
 ) -> Result<Vec<DVec2>, InputError> {
+    let mut points = vec![DVec2::ZERO; count.min(MAX_PATH_POINTS)];
+    tip_path_into(arm, q, rates, duration, &mut points)?;
+    Ok(points)
+}
+
+/// Between two points of a path worked out from their angles, this many are turned on from the
+/// one before; see [`tip_path_into`].
+const TURNED_POINTS: usize = 15;
+
+/// [`tip_path`] written into `points`, one per time, without allocating: for a path drawn on
+/// every update.
+///
+/// From one point to the next each link turns through the same angle, so most points are the
+/// one before with both links' directions turned by that fixed rotation, which costs a few
+/// multiplications where working a point out from its angles costs two sines and cosines. Every
+/// sixteenth point and the last are worked out from their angles, which keeps the turned points
+/// within about 1e-14 of theirs (a drawing needs 1e-3) and ends the path exactly on the step.
+pub fn tip_path_into(
+    arm: &Arm,
+    q: Angles,
+    rates: JointRates,
+    duration: f64,
+    points: &mut [DVec2],
+) -> Result<(), InputError> {
     require_finite(Quantity::Duration, duration)?;
     if duration < 0.0 {
         return Err(InputError::NegativeDuration { value: duration });
     }
-    let count = count.min(MAX_PATH_POINTS);
-    let last = count.saturating_sub(1).max(1) as f64;
     let angle_change = rates.to_vec() * duration;
-    (0..count)
-        .map(|index| {
-            // At the last point the fraction is exactly 1, so Δq is the step's
-            // own q̇Δt and the path ends on the exact step, not a rounding away.
-            let fraction = index as f64 / last;
-            q.moved_by(angle_change * fraction)
-                .map(|angles| tip_position(arm, angles))
-        })
-        .collect()
+    // Refuses angles that overflow; those before the end are smaller.
+    let end = q.moved_by(angle_change)?;
+    let Some(last) = points.len().checked_sub(1) else {
+        return Ok(());
+    };
+    let intervals = last.max(1) as f64;
+    // The turn of link 1 and of link 2 (whose angle is q₁ + q₂) over one interval.
+    let (upper_turn, fore_turn) = link_directions(Angles::new(
+        angle_change.x / intervals,
+        angle_change.y / intervals,
+    )?);
+    let (mut upper, mut fore) = (DVec2::X, DVec2::X);
+    for (index, point) in points.iter_mut().enumerate() {
+        if index == last && index > 0 {
+            // At the last point the fraction is exactly 1, so Δq is the step's own q̇Δt and
+            // the path ends on the exact step, not a rounding away.
+            *point = tip_position(arm, end);
+        } else if index % (TURNED_POINTS + 1) == 0 {
+            (upper, fore) = link_directions(q.moved_by(angle_change * (index as f64 / intervals))?);
+            *point = tip_from_directions(arm, upper, fore);
+        } else {
+            upper = upper_turn.rotate(upper);
+            fore = fore_turn.rotate(fore);
+            *point = tip_from_directions(arm, upper, fore);
+        }
+    }
+    Ok(())
 }

@@ -7,7 +7,7 @@ mod support;
 
 use kinematics::{
     Arm, DVec2, InputError, JointRates, MAX_PATH_POINTS, elbow_position, finite_step, pose_at,
-    tip_at, tip_path, tip_position, tip_velocity,
+    tip_at, tip_path, tip_path_into, tip_position, tip_velocity,
 };
 use support::{
     angle_samples, arms, assert_close, default_angles, default_rates, rate_samples, straight,
@@ -126,4 +126,49 @@ fn counts_and_durations_at_the_edges() {
         tip_path(&arm, q, fast, 10.0, 3),
         Err(InputError::NotFinite { .. })
     ));
+}
+
+#[test]
+fn every_point_of_a_path_is_the_tip_at_its_time() {
+    // Most points are turned on from the one before rather than worked out from their angles;
+    // over paths short and long they stay within 1e-13 of the tip at their own time, and the
+    // last is the exact step to the bit.
+    for arm in arms() {
+        for q in angle_samples().into_iter().step_by(7) {
+            for rates in rate_samples() {
+                for count in [2, 17, 40, 300] {
+                    let duration = 0.7;
+                    let path = tip_path(&arm, q, rates, duration, count).unwrap();
+                    let last = (count - 1) as f64;
+                    for (index, point) in path.iter().enumerate() {
+                        let time = duration * (index as f64 / last);
+                        let exact = tip_at(&arm, q, rates, time).unwrap();
+                        assert_close!(
+                            *point,
+                            exact,
+                            1e-13 * arm.reach(),
+                            "{q:?} {rates:?} {index}/{count}"
+                        );
+                    }
+                    let step = finite_step(&arm, q, rates, duration).unwrap();
+                    assert_eq!(path[count - 1], step.exact);
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn a_path_written_in_place_is_the_same_path() {
+    let (arm, q, rates) = (Arm::UNIT, default_angles(), default_rates());
+    let mut points = [DVec2::NAN; 17];
+    tip_path_into(&arm, q, rates, 0.2, &mut points).unwrap();
+    assert_eq!(points.to_vec(), tip_path(&arm, q, rates, 0.2, 17).unwrap());
+    // Bad input is refused as by tip_path; no points, no work.
+    assert_eq!(
+        tip_path_into(&arm, q, rates, -0.1, &mut points),
+        Err(InputError::NegativeDuration { value: -0.1 })
+    );
+    let mut none: [DVec2; 0] = [];
+    assert_eq!(tip_path_into(&arm, q, rates, 0.2, &mut none), Ok(()));
 }

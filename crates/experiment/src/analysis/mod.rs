@@ -10,7 +10,7 @@ mod manipulation;
 use kinematics::{
     Angles, Arm, Contributions, DMat2, DVec2, ErrorSample, FiniteStep, InputError, JointRates,
     LocalSlope, Pose, Singularity, VelocityEllipse, contributions, error_floor, finite_step,
-    jacobian, joint_positions, local_slope, pose_at, singularity, tip_at, velocity_ellipse,
+    jacobian, joint_positions, local_slope, pose_at, singularity, tip_path_into, velocity_ellipse,
 };
 
 pub use figures::{Contributions as FigureContributions, Figures};
@@ -316,12 +316,7 @@ fn motion(
 ) -> Result<Motion, InputError> {
     let time = duration * fraction;
     let mut path = [DVec2::ZERO; PATH_POINTS];
-    let last = (PATH_POINTS - 1) as f64;
-    for (index, point) in path.iter_mut().enumerate() {
-        // At the last index the factor is exactly 1, so the path ends on the
-        // exact step bit for bit.
-        *point = tip_at(arm, angles, rates, duration * (index as f64 / last))?;
-    }
+    tip_path_into(arm, angles, rates, duration, &mut path)?;
     Ok(Motion {
         time,
         pose: pose_at(arm, angles, rates, time)?,
