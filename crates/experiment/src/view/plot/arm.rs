@@ -220,7 +220,7 @@ pub(crate) fn scene(analysis: &Analysis) -> Rc<PlotScene> {
     marks.extend(interaction_marks(analysis, &frame));
 
     let table = point_table(
-        [
+        &[
             ("Shoulder", DVec2::ZERO),
             ("Elbow", analysis.elbow),
             ("Current tip", analysis.tip),

@@ -230,7 +230,7 @@ pub(crate) fn scene(analysis: &Analysis) -> Rc<PlotScene> {
     ]);
 
     let table = point_table(
-        [
+        &[
             ("Current tip", analysis.tip),
             ("Linear prediction", step.linear),
             ("Exact step", step.exact),

@@ -355,13 +355,13 @@ pub fn description(plot: PlotKey, analysis: &Analysis) -> String {
 /// A plot's table cells (see [`PlotScene::table`]) for rows of a name and a point: the name,
 /// then x and y to `decimals` decimals. Cells are pushed one by one: a row gathered first and then
 /// moved into the list costs more than the allocation it saves.
-pub(crate) fn point_table<const ROWS: usize>(
-    rows: [(&'static str, kinematics::DVec2); ROWS],
+pub(crate) fn point_table(
+    rows: &[(&'static str, kinematics::DVec2)],
     decimals: u8,
 ) -> Vec<PlotText> {
     use kinematics::format::fixed_text;
-    let mut cells = Vec::with_capacity(3 * ROWS);
-    for (label, point) in rows {
+    let mut cells = Vec::with_capacity(3 * rows.len());
+    for &(label, point) in rows {
         cells.push(PlotText::Static(label));
         cells.push(PlotText::Number(fixed_text(point.x, decimals)));
         cells.push(PlotText::Number(fixed_text(point.y, decimals)));

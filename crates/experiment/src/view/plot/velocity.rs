@@ -95,7 +95,7 @@ pub(crate) fn scene(analysis: &Analysis) -> Rc<PlotScene> {
     );
 
     let table = point_table(
-        [
+        &[
             ("Shoulder contribution", analysis.contributions.shoulder),
             ("Elbow contribution", analysis.contributions.elbow),
             ("Sum: tip velocity", analysis.velocity),
