@@ -1,7 +1,7 @@
 //! The readout texts, the sentence that says what the state means, and the
 //! short announcement for screen readers.
 
-use kinematics::format::{fixed, pair};
+use kinematics::format::{fixed, fixed_text, pair};
 use kinematics::{LocalSlope, Singularity};
 
 use crate::analysis::Analysis;
@@ -158,7 +158,7 @@ pub(crate) fn duration_text(analysis: &Analysis) -> String {
 /// "1.618, 0.618": σ₁ then σ₂, three decimals; σ₂ is exactly 0 at rank 1.
 pub(crate) fn singular_values_text(analysis: &Analysis) -> String {
     let [major, minor] = analysis.ellipse.singular_values;
-    format!("{}, {}", fixed(major, 3), fixed(minor, 3))
+    [&*fixed_text(major, 3), ", ", &fixed_text(minor, 3)].concat()
 }
 
 /// The measured slope to two decimals, or in words why there is none.
@@ -193,29 +193,41 @@ pub fn status_sentence(analysis: &Analysis) -> String {
         Singularity::FullRank { .. } => {
             let lead = "Full rank: the columns of J point in different directions, so some pair \
                         of rates drives the tip any way you like.";
-            let error = fixed(step.error, 6);
-            let rest = if no_step {
-                "With Δt = 0 s there is no step, so the prediction and the exact position are \
-                 both the starting point; lengthen Δt to compare them."
-                    .to_owned()
+            let error = fixed_text(step.error, 6);
+            // Joined in one go rather than formatted: this sentence is written on every update.
+            let parts: &[&str] = if no_step {
+                &[
+                    lead,
+                    " With Δt = 0 s there is no step, so the prediction and the exact position \
+                     are both the starting point; lengthen Δt to compare them.",
+                ]
             } else if no_rates {
-                format!(
-                    "With both rates at zero the joints stay put for the {duration} s, so the \
-                     prediction and the exact position are both the starting point; set a rate \
-                     to compare them."
-                )
-            } else if error == "0.000000" {
-                format!(
-                    "Over {duration} s the straight-line prediction and the exact position agree \
-                     to within a micrometre; lengthen Δt to see them part."
-                )
+                &[
+                    lead,
+                    " With both rates at zero the joints stay put for the ",
+                    &duration,
+                    " s, so the prediction and the exact position are both the starting point; \
+                     set a rate to compare them.",
+                ]
+            } else if error.as_str() == "0.000000" {
+                &[
+                    lead,
+                    " Over ",
+                    &duration,
+                    " s the straight-line prediction and the exact position agree to within a \
+                     micrometre; lengthen Δt to see them part.",
+                ]
             } else {
-                format!(
-                    "Over {duration} s the straight-line prediction misses the exact position by \
-                     {error} m; shorten Δt to see how quickly the linear model becomes exact."
-                )
+                &[
+                    lead,
+                    " Over ",
+                    &duration,
+                    " s the straight-line prediction misses the exact position by ",
+                    &error,
+                    " m; shorten Δt to see how quickly the linear model becomes exact.",
+                ]
             };
-            format!("{lead} {rest}")
+            parts.concat()
         }
         Singularity::RankOne {
             null_rates,

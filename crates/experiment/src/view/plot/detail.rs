@@ -183,7 +183,7 @@ pub(crate) fn scene(analysis: &Analysis) -> Rc<PlotScene> {
         Mark::new("gap-label", Tag::Text, "plot-note plot-note-centre").when(shown, |mark| {
             mark.attr("x", px(gap_label_at.x))
                 .attr("y", px(gap_label_at.y))
-                .with_text(format!("error {}", measured_text(step.error)))
+                .with_text(["error ", &measured_text(step.error)].concat())
         }),
     ]);
     marks.extend(arrow_marks(
@@ -199,10 +199,14 @@ pub(crate) fn scene(analysis: &Analysis) -> Rc<PlotScene> {
             |mark| {
                 mark.attr("x", px(pointer_label_at.x))
                     .attr("y", px(pointer_label_at.y))
-                    .with_text(format!(
-                        "tip {} away",
-                        measured_text(analysis.tip.distance(step.exact))
-                    ))
+                    .with_text(
+                        [
+                            "tip ",
+                            &measured_text(analysis.tip.distance(step.exact)),
+                            " away",
+                        ]
+                        .concat(),
+                    )
             },
         ),
         Mark::new("scale-bar", Tag::Path, "mark-scale")
@@ -215,7 +219,7 @@ pub(crate) fn scene(analysis: &Analysis) -> Rc<PlotScene> {
         Mark::new("magnification", Tag::Text, "plot-note plot-note-end").when(shown, |mark| {
             mark.attr("x", px(bottom_right.x - 6.0))
                 .attr("y", px(top_left.y + 16.0))
-                .with_text(format!("magnified ×{}", fixed_text(magnification, 0)))
+                .with_text(["magnified ×", &fixed_text(magnification, 0)].concat())
         }),
         Mark::new("note", Tag::Text, "plot-note plot-note-centre").when(!shown, |mark| {
             mark.attr("x", px(middle.x))
@@ -389,26 +393,28 @@ pub(crate) fn description(analysis: &Analysis) -> String {
 /// A measured length with its unit: micrometres to one decimal below a millimetre, millimetres
 /// to three below a metre (the readouts' six decimals of a metre), then metres.
 pub fn measured_text(metres: f64) -> String {
-    if metres < 1e-3 {
-        format!("{} µm", fixed_text(metres * 1e6, 1))
+    let (number, unit) = if metres < 1e-3 {
+        (fixed_text(metres * 1e6, 1), " µm")
     } else if metres < 1.0 {
-        format!("{} mm", fixed_text(metres * 1e3, 3))
+        (fixed_text(metres * 1e3, 3), " mm")
     } else {
-        format!("{} m", fixed_text(metres, 3))
-    }
+        (fixed_text(metres, 3), " m")
+    };
+    [&*number, unit].concat()
 }
 
 /// A round length (1, 2 or 5 times a power of ten) in whole micrometres, millimetres or metres.
 pub fn round_length_text(metres: f64) -> String {
     // The allowance keeps 1 mm, whose float may fall a hair short, in millimetres.
     let metres_up = metres * (1.0 + 1e-9);
-    if metres_up < 1e-3 {
-        format!("{} µm", fixed_text(metres * 1e6, 0))
+    let (number, unit) = if metres_up < 1e-3 {
+        (fixed_text(metres * 1e6, 0), " µm")
     } else if metres_up < 1.0 {
-        format!("{} mm", fixed_text(metres * 1e3, 0))
+        (fixed_text(metres * 1e3, 0), " mm")
     } else {
-        format!("{} m", fixed_text(metres, 0))
-    }
+        (fixed_text(metres, 0), " m")
+    };
+    [&*number, unit].concat()
 }
 
 /// Grid lines at whole multiples of the scale bar, so they stay put in the world as the view
