@@ -5,8 +5,9 @@
 //! Std only, no benchmark framework: `cargo bench -p experiment --bench update` (or
 //! `cargo xtask bench`, which reads the last line). Batches of the two alternate, so both see
 //! the same machine; the wall-clock figure is the median over batches of the mean time per
-//! update. On Linux a second figure is the thread's CPU time per update over a longer run
-//! (from `/proc/thread-self/stat`), which does not grow when other processes hold the core.
+//! update. On Linux a second figure is the thread's CPU time per update (from
+//! `/proc/thread-self/stat`), which does not grow when other processes hold the core: the
+//! median of eleven runs of 200 ms, alternating with `analyse` as the batches do.
 
 use std::hint::black_box;
 use std::time::{Duration, Instant};
@@ -73,13 +74,11 @@ fn main() {
          (nothing to reuse from one state to the next)"
     );
     let mut line = format!("bench-native view_ns={view_median:.1} analyse_ns={analyse_median:.1}");
-    if let (Some(view_cpu), Some(analyse_cpu)) = (
-        cpu_per_update(&states, run_view),
-        cpu_per_update(&states, run_analyse),
-    ) {
+    if let Some((view_cpu, analyse_cpu)) = cpu_medians(&states, run_view, run_analyse) {
         println!(
             "CPU time per update:          view {view_cpu:.0} ns, analyse {analyse_cpu:.0} ns \
-             (this thread's user + system time over {CPU_RUN:?} of each)"
+             (this thread's user + system time, median of {CPU_WINDOWS} runs of \
+             {CPU_WINDOW:?} each, the two alternating)"
         );
         line.push_str(&format!(
             " view_cpu_ns={view_cpu:.1} analyse_cpu_ns={analyse_cpu:.1}"
@@ -88,15 +87,35 @@ fn main() {
     println!("{line}");
 }
 
-/// How long each function runs for the CPU-time figure: long against the 10 ms clock tick.
-const CPU_RUN: Duration = Duration::from_secs(2);
+/// Runs of each function for the CPU-time figure, the two alternating; the median is reported,
+/// so that a slow spell of the machine during one run does not decide the figure.
+const CPU_WINDOWS: usize = 11;
+/// How long each run lasts: twenty ticks of the 10 ms clock, so a tick more or less moves a run
+/// by 5 %.
+const CPU_WINDOW: Duration = Duration::from_millis(200);
 
-/// This thread's CPU nanoseconds per call of `update`, run for [`CPU_RUN`]; `None` where
-/// `/proc/thread-self/stat` cannot be read.
+/// The medians of this thread's CPU nanoseconds per call of `view` and of `analyse`, over
+/// [`CPU_WINDOWS`] alternating runs of each; `None` where `/proc/thread-self/stat` cannot be
+/// read.
+fn cpu_medians(
+    states: &[Controls],
+    view: impl Fn(&Controls),
+    analyse: impl Fn(&Controls),
+) -> Option<(f64, f64)> {
+    let mut view_ns = Vec::with_capacity(CPU_WINDOWS);
+    let mut analyse_ns = Vec::with_capacity(CPU_WINDOWS);
+    for _ in 0..CPU_WINDOWS {
+        view_ns.push(cpu_per_update(states, &view)?);
+        analyse_ns.push(cpu_per_update(states, &analyse)?);
+    }
+    Some((median(&mut view_ns), median(&mut analyse_ns)))
+}
+
+/// This thread's CPU nanoseconds per call of `update`, run for [`CPU_WINDOW`].
 fn cpu_per_update(states: &[Controls], mut update: impl FnMut(&Controls)) -> Option<f64> {
     let started = (Instant::now(), cpu_ticks()?);
     let mut calls = 0usize;
-    while started.0.elapsed() < CPU_RUN {
+    while started.0.elapsed() < CPU_WINDOW {
         for controls in states {
             update(controls);
         }
