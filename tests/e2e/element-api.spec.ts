@@ -76,6 +76,22 @@ test.describe('element.state', () => {
     expect(result.before).toEqual({ q1: 0, q2: 90, rate1: 0.5, rate2: -0.5, dt: 0.2, l1: 1, l2: 1 });
     expect(result.after.l2).toBe(0.5);
   });
+
+  test('lists its keys in the order of the registry, as the type declarations do', async ({ page }) => {
+    await openWidget(page, '/embed.html');
+    const keys = await page.evaluate(async () => {
+      const element = document.createElement('jacobian-arm') as HTMLElement & {
+        ready: Promise<void>;
+        state: Record<string, number>;
+      };
+      element.setAttribute('interactions', 'all');
+      document.body.append(element);
+      await element.ready;
+      element.state = { vx: 0.25, vy: -0.5 };
+      return Object.keys(element.state);
+    });
+    expect(keys).toEqual(['q1', 'q2', 'rate1', 'rate2', 'dt', 'l1', 'l2', 'damping', 'tx', 'ty', 'vx', 'vy']);
+  });
 });
 
 test.describe('element.figures', () => {

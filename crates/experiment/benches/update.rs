@@ -122,7 +122,7 @@ fn cpu_per_update(states: &[Controls], mut update: impl FnMut(&Controls)) -> Opt
         calls += states.len();
     }
     let ticks = cpu_ticks()? - started.1;
-    Some(ticks as f64 * 1e9 / clock_ticks_per_second() / calls as f64)
+    Some(ticks as f64 * 1e9 / *TICKS_PER_SECOND / calls as f64)
 }
 
 /// User plus system time of this thread, in clock ticks (fields 14 and 15 of its stat line).
@@ -134,6 +134,10 @@ fn cpu_ticks() -> Option<u64> {
     let system: u64 = fields.get(12)?.parse().ok()?;
     Some(user + system)
 }
+
+/// `getconf CLK_TCK`, asked once.
+static TICKS_PER_SECOND: std::sync::LazyLock<f64> =
+    std::sync::LazyLock::new(clock_ticks_per_second);
 
 /// `getconf CLK_TCK`, which is 100 on every Linux this runs on.
 fn clock_ticks_per_second() -> f64 {

@@ -52,7 +52,9 @@ fn angles_at(q: Angles, rates: JointRates, time: f64) -> Result<Angles, InputErr
 ///
 /// The first point is f(q) and the last is exactly the exact step of
 /// [`crate::finite_step`]. A count of 0 gives no points, 1 only the start,
-/// and counts above [`MAX_PATH_POINTS`] are treated as that.
+/// and counts above [`MAX_PATH_POINTS`] are treated as that. A duration that
+/// is negative or not finite, or an end q + q̇·duration that overflows, is
+/// refused whatever the count.
 #[doc(alias = "motion samples")]
 pub fn tip_path(
     arm: &Arm,
@@ -76,8 +78,10 @@ const TURNED_POINTS: usize = 15;
 /// From one point to the next each link turns through the same angle, so most points are the
 /// one before with both links' directions turned by that fixed rotation, which costs a few
 /// multiplications where working a point out from its angles costs two sines and cosines. Every
-/// sixteenth point and the last are worked out from their angles, which keeps the turned points
-/// within about 1e-14 of theirs (a drawing needs 1e-3) and ends the path exactly on the step.
+/// sixteenth point and the last are worked out from their angles, so rounding cannot build up
+/// along a long path: for angle changes of a few turns the turned points stay within 1e-14 of
+/// the arm's reach of the tip at their time (a drawing needs 1e-3), and the path ends exactly on
+/// the step.
 pub fn tip_path_into(
     arm: &Arm,
     q: Angles,

@@ -131,8 +131,9 @@ fn counts_and_durations_at_the_edges() {
 #[test]
 fn every_point_of_a_path_is_the_tip_at_its_time() {
     // Most points are turned on from the one before rather than worked out from their angles;
-    // over paths short and long they stay within 1e-13 of the tip at their own time, and the
-    // last is the exact step to the bit.
+    // over paths short and long they stay within 1e-14 of the arm's reach of the tip at their
+    // own time (4e-15 at worst over these samples). Every sixteenth point is worked out from its
+    // angles, so it is that tip to the bit, and the last is the exact step to the bit.
     for arm in arms() {
         for q in angle_samples().into_iter().step_by(7) {
             for rates in rate_samples() {
@@ -146,9 +147,14 @@ fn every_point_of_a_path_is_the_tip_at_its_time() {
                         assert_close!(
                             *point,
                             exact,
-                            1e-13 * arm.reach(),
+                            1e-14 * arm.reach(),
                             "{q:?} {rates:?} {index}/{count}"
                         );
+                        if index % 16 == 0 {
+                            let angles =
+                                q.moved_by(rates.to_vec() * duration * (index as f64 / last));
+                            assert_eq!(*point, tip_position(&arm, angles.unwrap()), "{index}");
+                        }
                     }
                     let step = finite_step(&arm, q, rates, duration).unwrap();
                     assert_eq!(path[count - 1], step.exact);
@@ -164,7 +170,7 @@ fn a_path_written_in_place_is_the_same_path() {
     let mut points = [DVec2::NAN; 17];
     tip_path_into(&arm, q, rates, 0.2, &mut points).unwrap();
     assert_eq!(points.to_vec(), tip_path(&arm, q, rates, 0.2, 17).unwrap());
-    // Bad input is refused as by tip_path; no points, no work.
+    // Bad input is refused as by tip_path, and an empty path is no work.
     assert_eq!(
         tip_path_into(&arm, q, rates, -0.1, &mut points),
         Err(InputError::NegativeDuration { value: -0.1 })

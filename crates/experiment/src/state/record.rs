@@ -9,7 +9,8 @@ use super::manipulation::{Manipulation, REQUEST_LIMIT, SettingId, TARGET_LIMIT};
 use crate::spec::{Interaction, StateKey, shorten};
 
 /// The state as a script reads it: angles in degrees, rates in rad/s, the step in s, and the
-/// interactions' keys only while their interaction is on.
+/// interactions' keys only while their interaction is on. The fields are in the registry's
+/// order ([`StateKey::ALL`]), which is the order of the keys of the object a script gets.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct StateRecord {
@@ -32,18 +33,18 @@ pub struct StateRecord {
     /// Damping λ, m/rad, with `request-velocity`.
     #[cfg_attr(feature = "serde", serde(skip_serializing_if = "Option::is_none"))]
     pub damping: Option<f64>,
-    /// The requested tip velocity, m/s, while there is one.
-    #[cfg_attr(feature = "serde", serde(skip_serializing_if = "Option::is_none"))]
-    pub vx: Option<f64>,
-    /// See [`StateRecord::vx`].
-    #[cfg_attr(feature = "serde", serde(skip_serializing_if = "Option::is_none"))]
-    pub vy: Option<f64>,
     /// The loss target, m, with `gradient`.
     #[cfg_attr(feature = "serde", serde(skip_serializing_if = "Option::is_none"))]
     pub tx: Option<f64>,
     /// See [`StateRecord::tx`].
     #[cfg_attr(feature = "serde", serde(skip_serializing_if = "Option::is_none"))]
     pub ty: Option<f64>,
+    /// The requested tip velocity, m/s, while there is one.
+    #[cfg_attr(feature = "serde", serde(skip_serializing_if = "Option::is_none"))]
+    pub vx: Option<f64>,
+    /// See [`StateRecord::vx`].
+    #[cfg_attr(feature = "serde", serde(skip_serializing_if = "Option::is_none"))]
+    pub vy: Option<f64>,
 }
 
 impl StateRecord {
@@ -63,10 +64,10 @@ impl StateRecord {
             l1: lengths.then(|| manipulation.get(SettingId::UpperLength)),
             l2: lengths.then(|| manipulation.get(SettingId::ForeLength)),
             damping: request.then(|| manipulation.get(SettingId::Damping)),
-            vx: requested.map(|velocity| velocity.x),
-            vy: requested.map(|velocity| velocity.y),
             tx: gradient.then(|| manipulation.target().x),
             ty: gradient.then(|| manipulation.target().y),
+            vx: requested.map(|velocity| velocity.x),
+            vy: requested.map(|velocity| velocity.y),
         }
     }
 

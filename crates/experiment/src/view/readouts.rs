@@ -194,7 +194,8 @@ pub fn status_sentence(analysis: &Analysis) -> String {
             let lead = "Full rank: the columns of J point in different directions, so some pair \
                         of rates drives the tip any way you like.";
             let error = fixed_text(step.error, 6);
-            // Joined in one go rather than formatted: this sentence is written on every update.
+            // Joined in one go rather than formatted: a drag away from the singular poses writes
+            // this sentence on every frame.
             let parts: &[&str] = if no_step {
                 &[
                     lead,

@@ -204,6 +204,12 @@ impl Mark {
     pub fn attrs(&self) -> impl Iterator<Item = (&'static str, &PlotText)> + '_ {
         static ZERO: PlotText = PlotText::Static("0");
         static EMPTY: PlotText = PlotText::Static("");
+        // Only `Mark::blank` hides a mark, and it drops what the mark held.
+        debug_assert!(
+            self.visible || self.attrs.is_empty(),
+            "{} hidden with attributes",
+            self.key
+        );
         let blank: &[&'static str] = if self.visible {
             &[]
         } else {
@@ -353,8 +359,8 @@ pub fn description(plot: PlotKey, analysis: &Analysis) -> String {
 }
 
 /// A plot's table cells (see [`PlotScene::table`]) for rows of a name and a point: the name,
-/// then x and y to `decimals` decimals. Cells are pushed one by one: a row gathered first and then
-/// moved into the list costs more than the allocation it saves.
+/// then x and y to `decimals` decimals. Cells are pushed one at a time: gathering a row in an
+/// array and then moving it into the list cost more in copies than the row's allocation did.
 pub(crate) fn point_table(
     rows: &[(&'static str, kinematics::DVec2)],
     decimals: u8,
