@@ -20,6 +20,14 @@ fn readouts(scene: &Scene) -> Vec<(&str, &str)> {
         .collect()
 }
 
+/// The Jacobian's cells as shown.
+fn jacobian(scene: &Scene) -> [[&str; 2]; 2] {
+    scene
+        .jacobian
+        .each_ref()
+        .map(|row| row.each_ref().map(|cell| cell.as_str()))
+}
+
 fn mark<'a>(scene: &'a Scene, plot: &str, key: &str) -> &'a experiment::plot::Mark {
     let index = PLOTS
         .iter()
@@ -35,7 +43,9 @@ fn mark<'a>(scene: &'a Scene, plot: &str, key: &str) -> &'a experiment::plot::Ma
 fn default_state_shows_the_worked_example() {
     let scene = scene(Preset::WorkedExample);
     assert_eq!(
-        scene.jacobian,
+        scene
+            .jacobian
+            .map(|row| row.map(|cell| cell.as_str().to_owned())),
         [["-1.000", "-1.000"], ["1.000", "0.000"]].map(|row| row.map(String::from))
     );
     assert_eq!(
@@ -77,8 +87,8 @@ fn halving_the_step_quarters_the_error() {
 fn straight_and_folded_arms_lose_a_direction() {
     let straight = scene(Preset::Straight);
     assert_eq!(
-        straight.jacobian,
-        [["0.000", "0.000"], ["2.000", "1.000"]].map(|row| row.map(String::from))
+        jacobian(&straight),
+        [["0.000", "0.000"], ["2.000", "1.000"]]
     );
     assert_eq!(straight.readout("rank"), Some("1 of 2"));
     assert_eq!(straight.readout("determinant"), Some("0.000"));
@@ -90,10 +100,7 @@ fn straight_and_folded_arms_lose_a_direction() {
     );
 
     let folded = scene(Preset::Folded);
-    assert_eq!(
-        folded.jacobian,
-        [["0.000", "0.000"], ["0.000", "-1.000"]].map(|row| row.map(String::from))
-    );
+    assert_eq!(jacobian(&folded), [["0.000", "0.000"], ["0.000", "-1.000"]]);
     assert_eq!(folded.readout("rank"), Some("1 of 2"));
     assert_eq!(folded.readout("tip"), Some("(0.000, 0.000)"));
     assert!(folded.status.contains("folded"), "{}", folded.status);

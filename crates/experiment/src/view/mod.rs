@@ -17,6 +17,8 @@ pub mod writer;
 
 use std::rc::Rc;
 
+use kinematics::format::FixedText;
+
 use crate::analysis::Analysis;
 use crate::spec::PlotKey;
 use panels::{PanelsScene, panels_scene};
@@ -28,7 +30,7 @@ use readouts::{ReadoutKey, jacobian_cells, readouts, status_sentence};
 #[derive(Clone, Debug, PartialEq)]
 pub struct Scene {
     /// The Jacobian entries: rows x, y; columns q₁, q₂.
-    pub jacobian: [[String; 2]; 2],
+    pub jacobian: [[FixedText; 2]; 2],
     /// The readouts, in [`ReadoutKey::ALL`] order.
     pub readouts: [String; 14],
     /// What the state means, in a sentence or two.

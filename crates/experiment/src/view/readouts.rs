@@ -1,7 +1,7 @@
 //! The readout texts, the sentence that says what the state means, and the
 //! short announcement for screen readers.
 
-use kinematics::format::{fixed, fixed_text, pair};
+use kinematics::format::{FixedText, fixed, fixed_text, pair};
 use kinematics::{LocalSlope, Singularity};
 
 use crate::analysis::Analysis;
@@ -120,10 +120,11 @@ impl ReadoutKey {
     }
 }
 
-/// The Jacobian's four entries as shown: rows x, y; columns q₁, q₂; 3 decimals.
-pub fn jacobian_cells(analysis: &Analysis) -> [[String; 2]; 2] {
+/// The Jacobian's four entries as shown: rows x, y; columns q₁, q₂; 3 decimals. Held inline,
+/// as they are only compared with the last update's and written.
+pub fn jacobian_cells(analysis: &Analysis) -> [[FixedText; 2]; 2] {
     let j = analysis.jacobian;
-    [0, 1].map(|row| [j.x_axis[row], j.y_axis[row]].map(|entry| fixed(entry, 3)))
+    [0, 1].map(|row| [j.x_axis[row], j.y_axis[row]].map(|entry| fixed_text(entry, 3)))
 }
 
 /// Every readout of §10 as shown, in [`ReadoutKey::ALL`] order.
