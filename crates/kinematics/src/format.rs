@@ -245,9 +245,15 @@ fn split_last_pair(number: u64) -> (u64, u8) {
 /// assert_eq!(pair(glam::DVec2::new(-0.5, 0.5), 3), "(-0.500, 0.500)");
 /// ```
 pub fn pair(value: DVec2, decimals: u8) -> String {
-    let mut out = String::with_capacity(48);
-    write_pair(&mut out, value, decimals);
-    out
+    // Built as bytes and checked as UTF-8 once, not once per number: a readout of a pair is
+    // made on every update.
+    let mut bytes = Vec::with_capacity(2 * FixedText::CAPACITY + 4);
+    bytes.push(b'(');
+    write_fixed_bytes(&mut bytes, value.x, decimals);
+    bytes.extend_from_slice(b", ");
+    write_fixed_bytes(&mut bytes, value.y, decimals);
+    bytes.push(b')');
+    String::from_utf8(bytes).unwrap_or_default()
 }
 
 /// A 2-vector as [`pair`] writes it, held inline: for a pair written into a longer text, which
