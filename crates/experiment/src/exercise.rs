@@ -7,8 +7,8 @@ use std::ops::Range;
 
 use kinematics::compose::exercise::{SquarePlusProduct, SquarePlusTwice, WeightedSum};
 use kinematics::compose::{DifferentiableMap, compose};
-use kinematics::format::fixed;
-use kinematics::{Angles, Arm, FiniteStep, JointRates, finite_step, tip_velocity};
+use kinematics::format::{fixed, pair};
+use kinematics::{Angles, Arm, DVec2, FiniteStep, JointRates, finite_step, tip_velocity};
 
 use crate::spec::{ParseProblem, parse_number};
 
@@ -756,7 +756,7 @@ fn number_text(value: f64) -> String {
 
 /// A point to three decimals, as the readouts show it: `(−0.750, 0.250)`.
 fn pair_text(x: f64, y: f64) -> String {
-    format!("({}, {})", fixed(x, 3), fixed(y, 3)).replace('-', "−")
+    pair(DVec2::new(x, y), 3).replace('-', "−")
 }
 
 /// A point with whole numbers written plainly: `(3, 2)`.

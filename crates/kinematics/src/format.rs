@@ -40,12 +40,6 @@ pub fn fixed(value: f64, decimals: u8) -> String {
     fixed_text(value, decimals).as_str().to_owned()
 }
 
-/// Appends `value` with `decimals` digits after the point to `out`.
-/// See [`fixed`] for the rules.
-pub fn write_fixed(out: &mut String, value: f64, decimals: u8) {
-    out.push_str(&fixed_text(value, decimals));
-}
-
 /// Appends `value` with `decimals` digits after the point to a byte buffer: for a text built from
 /// many numbers, such as SVG path data, which is then checked as UTF-8 once rather than once per
 /// number. See [`fixed`] for the rules; what it appends is always whole UTF-8.
@@ -281,15 +275,6 @@ impl std::fmt::Display for PairText {
         formatter.write_str(y)?;
         formatter.write_str(")")
     }
-}
-
-/// Appends "(x, y)" to `out`. See [`pair`].
-pub fn write_pair(out: &mut String, value: DVec2, decimals: u8) {
-    out.push('(');
-    write_fixed(out, value.x, decimals);
-    out.push_str(", ");
-    write_fixed(out, value.y, decimals);
-    out.push(')');
 }
 
 /// Writes a value for a message about bad input: short, and exact enough

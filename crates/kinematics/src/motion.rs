@@ -89,13 +89,9 @@ pub fn tip_path_into(
     duration: f64,
     points: &mut [DVec2],
 ) -> Result<(), InputError> {
-    require_finite(Quantity::Duration, duration)?;
-    if duration < 0.0 {
-        return Err(InputError::NegativeDuration { value: duration });
-    }
+    // Refuses a bad duration and angles that overflow; those before the end are smaller.
+    let end = angles_at(q, rates, duration)?;
     let angle_change = rates.to_vec() * duration;
-    // Refuses angles that overflow; those before the end are smaller.
-    let end = q.moved_by(angle_change)?;
     let Some(last) = points.len().checked_sub(1) else {
         return Ok(());
     };

@@ -5,7 +5,7 @@
 mod support;
 
 use kinematics::format::{
-    MAX_DECIMALS, describe_value, fixed, fixed_text, pair, write_fixed, write_pair,
+    MAX_DECIMALS, describe_value, fixed, fixed_text, pair, pair_text, write_fixed_bytes,
 };
 use kinematics::{
     Arm, DVec2, contributions, determinant, finite_step, jacobian, rank, tip_position, tip_speed,
@@ -181,17 +181,16 @@ fn decimals_beyond_the_maximum_are_the_maximum() {
 }
 
 #[test]
-fn writers_append_what_the_functions_return() {
+fn inline_texts_and_byte_writers_give_what_the_strings_give() {
     let mut rng = Lcg::new(0x5EED_000D);
     for _ in 0..200 {
         let v = DVec2::new(rng.uniform(-100.0, 100.0), rng.uniform(-1.0, 1.0));
         let decimals = (rng.next_u64() % 12) as u8;
-        let mut out = String::from("x = ");
-        write_fixed(&mut out, v.x, decimals);
-        assert_eq!(out, format!("x = {}", fixed(v.x, decimals)));
-        let mut out = String::from("p = ");
-        write_pair(&mut out, v, decimals);
-        assert_eq!(out, format!("p = {}", pair(v, decimals)));
+        let mut out = b"x = ".to_vec();
+        write_fixed_bytes(&mut out, v.x, decimals);
+        assert_eq!(out, format!("x = {}", fixed(v.x, decimals)).into_bytes());
+        assert_eq!(fixed_text(v.x, decimals).as_str(), fixed(v.x, decimals));
+        assert_eq!(pair_text(v, decimals).to_string(), pair(v, decimals));
         assert_eq!(
             pair(v, decimals),
             format!("({}, {})", fixed(v.x, decimals), fixed(v.y, decimals))

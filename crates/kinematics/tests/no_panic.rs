@@ -12,7 +12,7 @@ use kinematics::compose::{
     ArmMap, DifferentiableMap, Matrix, SquaredDistance, compose,
     exercise::{SquarePlusProduct, SquarePlusTwice, WeightedSum},
 };
-use kinematics::format::{describe_value, fixed, pair, write_fixed, write_pair};
+use kinematics::format::{describe_value, fixed, pair, pair_text, write_fixed_bytes};
 use kinematics::{
     Angles, Arm, DVec2, JointRates, contributions, determinant, elbow_position, finite_step,
     jacobian, loss_gradient, rank, singularity, tip_position, tip_speed, tip_velocity,
@@ -240,13 +240,14 @@ fn formatting_never_panics_and_never_prints_negative_zero() {
                 || {
                     let text = fixed(value, decimals);
                     assert!(!is_negative_zero(&text), "{value:e} at {decimals}: {text}");
-                    let mut out = String::new();
-                    write_fixed(&mut out, value, decimals);
-                    assert_eq!(out, text);
+                    let mut out = Vec::new();
+                    write_fixed_bytes(&mut out, value, decimals);
+                    assert_eq!(out, text.as_bytes());
                     let p = pair(DVec2::new(value, -value), decimals);
-                    let mut out = String::new();
-                    write_pair(&mut out, DVec2::new(value, -value), decimals);
-                    assert_eq!(out, p);
+                    assert_eq!(
+                        pair_text(DVec2::new(value, -value), decimals).to_string(),
+                        p
+                    );
                     let inner = p.trim_start_matches('(').trim_end_matches(')');
                     for part in inner.split(", ") {
                         assert!(!is_negative_zero(part), "{p}");
