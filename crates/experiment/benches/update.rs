@@ -5,10 +5,11 @@
 //! Std only, no benchmark framework: `cargo bench -p experiment --bench update
 //! --no-default-features --features interactions`, the view model as the module builds it,
 //! without the markup's names (or `cargo xtask bench`, which runs that and reads the last
-//! line). Batches of the two alternate, so both see the same machine; the wall-clock figure is the median over batches of the mean time per
-//! update. On Linux a second figure is the thread's CPU time per update (from
-//! `/proc/thread-self/stat`), which does not grow when other processes hold the core: the
-//! median of eleven runs of 200 ms, alternating with `analyse` as the batches do.
+//! line). Batches of the two alternate, so both see the same machine; the wall-clock figure
+//! is the median over batches of the mean time per update. On Linux a second figure is the
+//! thread's CPU time per update (from `/proc/thread-self/stat`), which does not grow when other
+//! processes hold the core: the median of eleven runs of 200 ms, alternating with `analyse` as
+//! the batches do.
 
 use std::hint::black_box;
 use std::time::{Duration, Instant};

@@ -1,9 +1,11 @@
 //! Turns the HTML sources in `web/` into the pages that ship in `dist/`.
 //!
-//! A page passes through unchanged except for three things:
+//! A page passes through unchanged except for four things:
 //! - include directives, `<!-- include: relative/path/from/repo/root -->`, replaced by the named
 //!   file's text, HTML-escaped, so a page shows real source code that cannot drift from the code
 //!   that is compiled;
+//! - other comments, dropped: they are notes for whoever edits the page, which every reader
+//!   would otherwise download;
 //! - every `<jacobian-arm …>` element gets its widget already rendered, for its own attributes,
 //!   inside a declarative shadow root, by the view model's one renderer;
 //! - TeX between `\( \)` or `\[ \]`, turned into MathML by `texmath`.
@@ -25,7 +27,7 @@ pub(crate) fn render_page(path: &Path, html: &str) -> Result<String> {
              supports (crates/texmath/src/symbols.rs, parser.rs); fix the formula on that line",
         )
     })?;
-    let html = expand_includes(&repo_root(), path, &html)?;
+    let html = expand_comments(&repo_root(), path, &html)?;
     prerender_widgets(path, &html, "css/")
 }
 
@@ -150,8 +152,9 @@ fn decode_references(text: &str) -> String {
 }
 
 /// Replaces every include directive in `html` with the escaped content of the file it names,
-/// resolved against `root`. Other comments are left as they are.
-pub(crate) fn expand_includes(root: &Path, page: &Path, html: &str) -> Result<String> {
+/// resolved against `root`, and drops every other comment, with its line when it has one of its
+/// own.
+pub(crate) fn expand_comments(root: &Path, page: &Path, html: &str) -> Result<String> {
     let mut out = String::with_capacity(html.len());
     let mut rest = html;
     while let Some(start) = rest.find(COMMENT_OPEN) {
@@ -162,14 +165,20 @@ pub(crate) fn expand_includes(root: &Path, page: &Path, html: &str) -> Result<St
             out.push_str(&rest[start..]);
             return Ok(out);
         };
+        rest = &after_open[end + COMMENT_CLOSE.len()..];
         let body = after_open[..end].trim();
         match body.strip_prefix(INCLUDE) {
             Some(target) => out.push_str(&escape_html(&read_include(root, page, target.trim())?)),
             None => {
-                out.push_str(&rest[start..start + COMMENT_OPEN.len() + end + COMMENT_CLOSE.len()])
+                let indented = out.trim_end_matches([' ', '\t']).len();
+                let own_line = (indented == 0 || out[..indented].ends_with('\n'))
+                    && (rest.is_empty() || rest.starts_with('\n'));
+                if own_line {
+                    out.truncate(indented);
+                    rest = rest.strip_prefix('\n').unwrap_or(rest);
+                }
             }
         }
-        rest = &after_open[end + COMMENT_CLOSE.len()..];
     }
     out.push_str(rest);
     Ok(out)
@@ -241,9 +250,27 @@ mod tests {
     }
 
     #[test]
-    fn pages_without_directives_pass_through_unchanged() {
-        let html = "<!doctype html><p>a &amp; b</p><!-- a comment --><!-- unterminated";
-        let out = expand_includes(Path::new("/nonexistent"), Path::new("web/a.html"), html);
+    fn pages_without_comments_pass_through_unchanged() {
+        let html = "<!doctype html>\n<p>a &amp; b &lt;!-- not a comment --&gt;</p>\n";
+        let out = expand_comments(Path::new("/nonexistent"), Path::new("web/a.html"), html);
+        assert_eq!(out.unwrap(), html);
+    }
+
+    #[test]
+    fn other_comments_are_dropped_with_their_own_lines() {
+        let html = "<head>\n  <!-- a note\n       on two lines -->\n  <script src=\"a.js\"></script>\n\
+                    <p>kept <!-- inline --> text</p>\n<!-- last -->";
+        let out = expand_comments(Path::new("/nonexistent"), Path::new("web/a.html"), html);
+        assert_eq!(
+            out.unwrap(),
+            "<head>\n  <script src=\"a.js\"></script>\n<p>kept  text</p>\n"
+        );
+    }
+
+    #[test]
+    fn an_unterminated_comment_is_left_to_the_browser() {
+        let html = "<p>a</p><!-- unterminated";
+        let out = expand_comments(Path::new("/nonexistent"), Path::new("web/a.html"), html);
         assert_eq!(out.unwrap(), html);
     }
 
@@ -256,7 +283,7 @@ mod tests {
         )
         .unwrap();
         let html = "<pre><code><!--   include: src/x.rs   --></code></pre>";
-        let out = expand_includes(&scratch.0, Path::new("web/a.html"), html).unwrap();
+        let out = expand_comments(&scratch.0, Path::new("web/a.html"), html).unwrap();
         assert_eq!(
             out,
             "<pre><code>if a &lt; b &amp;&amp; c &gt; &quot;d&quot; { &#39;e&#39; }\n</code></pre>"
@@ -272,7 +299,7 @@ mod tests {
         )
         .unwrap();
         let html = "<!--include:src/page.html-->";
-        let out = expand_includes(&scratch.0, Path::new("web/a.html"), html).unwrap();
+        let out = expand_comments(&scratch.0, Path::new("web/a.html"), html).unwrap();
         assert_eq!(out, "&lt;!-- include: src/page.html --&gt;");
     }
 
@@ -282,15 +309,15 @@ mod tests {
         std::fs::write(scratch.0.join("src/a"), "A").unwrap();
         std::fs::write(scratch.0.join("src/b"), "B").unwrap();
         let html = "1<!-- include: src/a -->2<!-- other -->3<!-- include: src/b -->4";
-        let out = expand_includes(&scratch.0, Path::new("web/a.html"), html).unwrap();
-        assert_eq!(out, "1A2<!-- other -->3B4");
+        let out = expand_comments(&scratch.0, Path::new("web/a.html"), html).unwrap();
+        assert_eq!(out, "1A23B4");
     }
 
     #[test]
     fn include_outside_the_repo_is_rejected() {
         for target in ["../secret", "/etc/passwd", "src/../../secret", ""] {
             let html = format!("<!-- include: {target} -->");
-            let error = expand_includes(Path::new("/tmp"), Path::new("web/a.html"), &html)
+            let error = expand_comments(Path::new("/tmp"), Path::new("web/a.html"), &html)
                 .expect_err(target);
             assert!(error.what.contains("web/a.html"), "{error}");
         }
@@ -299,7 +326,7 @@ mod tests {
     #[test]
     fn missing_include_names_the_page_and_the_file() {
         let html = "<!-- include: src/missing.rs -->";
-        let error = expand_includes(Path::new("/nonexistent"), Path::new("web/a.html"), html)
+        let error = expand_comments(Path::new("/nonexistent"), Path::new("web/a.html"), html)
             .expect_err("missing file");
         assert!(error.what.contains("web/a.html"), "{error}");
         assert!(error.what.contains("src/missing.rs"), "{error}");

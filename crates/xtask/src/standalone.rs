@@ -80,7 +80,6 @@ pub(crate) fn write(dist: &Path, module_name: &str, template: &str) -> Result<()
         if line.contains("href=\"index.html\"")
             || trimmed.starts_with("<link rel=\"preload\"")
             || trimmed.starts_with("<link rel=\"modulepreload\"")
-            || trimmed.starts_with("<!-- Fetched at once")
         {
             continue;
         }
