@@ -257,6 +257,7 @@ fn optimise(rustc_output: &Path, module: &Path) -> Result<()> {
     )?;
     let mut command = Command::new(&wasm_opt);
     command.arg("-Oz");
+    command.args(low_memory_flag(&bytes));
     command.args(feature_flags(&bytes));
     command.arg(module).arg("-o").arg(module);
     util::run(
@@ -264,6 +265,41 @@ fn optimise(rustc_output: &Path, module: &Path) -> Result<()> {
         "wasm-opt rejected the module; run `cargo xtask build --debug` to skip it, and report \
          the feature it names (see `node_modules/.bin/wasm-opt --help`)",
     )
+}
+
+/// wasm-opt's flag for a module that never uses its lowest kilobyte of memory: it may then fold
+/// constant offsets into loads and stores (about 400 B less gzip for the light module). See
+/// [`low_memory_flag`].
+const LOW_MEMORY_UNUSED: &str = "--low-memory-unused";
+
+/// [`LOW_MEMORY_UNUSED`] when rustc laid the memory out with the stack first: the stack grows
+/// down from where the data begins, at 1 MiB, so only a stack overflow reaches the lowest
+/// kilobyte. A module whose data starts lower (another linker layout) gets no flag.
+pub(crate) fn low_memory_flag(wasm: &[u8]) -> Option<&'static str> {
+    let lowest = lowest_data_address(wasm)?;
+    (lowest >= 1024).then_some(LOW_MEMORY_UNUSED)
+}
+
+/// The lowest address an active data segment of `wasm` starts at, if every segment's offset is
+/// a constant; `None` when there is none or one is computed.
+fn lowest_data_address(wasm: &[u8]) -> Option<u32> {
+    let mut lowest: Option<u32> = None;
+    for payload in wasmparser::Parser::new(0).parse_all(wasm) {
+        let wasmparser::Payload::DataSection(reader) = payload.ok()? else {
+            continue;
+        };
+        for data in reader {
+            if let wasmparser::DataKind::Active { offset_expr, .. } = data.ok()?.kind {
+                let mut operators = offset_expr.get_operators_reader();
+                let wasmparser::Operator::I32Const { value } = operators.read().ok()? else {
+                    return None;
+                };
+                let address = u32::try_from(value).ok()?;
+                lowest = Some(lowest.map_or(address, |lowest| lowest.min(address)));
+            }
+        }
+    }
+    lowest
 }
 
 /// Where the template for elements a page adds itself goes, beside the element's script.
@@ -767,6 +803,29 @@ mod tests {
             used_features(b"\0asm\x01\0\0\0\0\xff").is_empty(),
             "truncated input"
         );
+    }
+
+    #[test]
+    fn low_memory_counts_as_unused_only_when_the_data_starts_above_it() {
+        // A module of 17 pages of memory and one active data segment, "hi", at the address
+        // that `offset` encodes as a signed LEB128 `i32.const`.
+        let module = |offset: &[u8]| {
+            let mut bytes = b"\0asm\x01\0\0\0".to_vec();
+            bytes.extend([5, 3, 1, 0, 17]);
+            let mut segment = vec![1, 0, 0x41];
+            segment.extend(offset);
+            segment.extend([0x0b, 2, b'h', b'i']);
+            bytes.extend([11, segment.len() as u8]);
+            bytes.extend(segment);
+            bytes
+        };
+        assert_eq!(low_memory_flag(&module(&[8])), None, "data at 8");
+        assert_eq!(
+            low_memory_flag(&module(&[0x80, 0x80, 0xc0, 0x00])),
+            Some(LOW_MEMORY_UNUSED),
+            "data at 1 MiB, as rustc lays it out"
+        );
+        assert_eq!(low_memory_flag(b"\0asm\x01\0\0\0"), None, "no data");
     }
 
     #[test]

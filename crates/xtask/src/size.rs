@@ -58,6 +58,7 @@ fn optimise_keeping_names(rustc_output: &Path, module: &Path) -> Result<()> {
         .or_fail(|| format!("reading {}", rustc_output.display()), "rerun")?;
     let mut command = Command::new(&wasm_opt);
     command.args(["-Oz", "-g"]);
+    command.args(dist::low_memory_flag(&rustc_bytes));
     command.args(dist::feature_flags(&rustc_bytes));
     command.arg(module).arg("-o").arg(module);
     util::run(&mut command, "run `npm ci` to restore the pinned binaryen")
