@@ -77,14 +77,23 @@ function templateMarkup() {
 /**
  * Adds the widget's stylesheets to a shadow root filled from the template.
  * @param {ShadowRoot} root
+ * @returns {Promise<unknown>} settled once each has loaded or failed
  */
 function styleShadowRoot(root) {
+  const settled = [];
   for (const path of ['../css/marks.css', '../css/widget.css']) {
     const link = root.ownerDocument.createElement('link');
     link.rel = 'stylesheet';
     link.href = new URL(path, import.meta.url).href;
+    settled.push(
+      new Promise((resolve) => {
+        link.addEventListener('load', resolve, { once: true });
+        link.addEventListener('error', resolve, { once: true });
+      }),
+    );
     root.append(link);
   }
+  return Promise.all(settled);
 }
 // standalone: end
 
@@ -272,7 +281,10 @@ class JacobianArm extends HTMLElement {
     const holder = document.createElement('template');
     holder.innerHTML = markup;
     root.replaceChildren();
-    styleShadowRoot(root);
+    // The markup goes in once its styles apply. Before, it would show unstyled for a frame, and
+    // with the template's figures even where the element asks for others: the rule that hides
+    // them until the module has drawn is in widget.css.
+    await styleShadowRoot(root);
     root.append(holder.content);
   }
 
