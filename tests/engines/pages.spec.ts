@@ -5,7 +5,8 @@
 // maths (brackets as tall as their matrices and accents on their letters, measured as
 // tests/e2e/maths.spec.ts measures them in Chromium), and answers the engine's own pointer and
 // keyboard input: a slider dragged, a preset clicked, a number typed, the hands-on copy's tip
-// handle dragged. Each page leaves a screenshot per engine in
+// handle dragged. An element a page adds with a state of its own never shows the template's
+// figures before the module has drawn its own. Each page leaves a screenshot per engine in
 // test-results/engines/screenshots/ for a person to look at.
 //
 // How problems are caught differs by engine and is in support/engines.ts: Firefox reports its
@@ -221,6 +222,46 @@ test.describe('the embed page', () => {
     await expectFigures(session, EXPERIMENT, LINKED, `figures of ${LINKED_STATE}`);
     expect(Number(await inputValue(session, EXPERIMENT, slider('q2'))), 'the q2 slider').toBe(60);
     await screenshot(session, 'embed-linked');
+  });
+});
+
+test.describe('a page that adds an element later', () => {
+  test('an element with a state of its own never shows the template’s figures', async ({ session }) => {
+    // A page without a widget yet: the added element is the first to need the stylesheets.
+    await session.open('/fixtures/no-widget-yet.html');
+    await session.evaluate(() => customElements.whenDefined('jacobian-arm'));
+    // A sampler records what the added element shows on every frame until it is ready.
+    const frames = await session.evaluate(async (publishedTip: string) => {
+      const element = document.createElement('jacobian-arm');
+      element.id = 'added-widget';
+      element.setAttribute('q2', '0');
+      const seen: { visible: boolean; tip: string | null }[] = [];
+      let sampling = true;
+      const sample = () => {
+        const widget = element.shadowRoot?.querySelector('.widget');
+        if (widget) {
+          seen.push({
+            visible: widget.checkVisibility({ visibilityProperty: true }),
+            tip: element.shadowRoot?.querySelector('[data-readout=tip]')?.textContent ?? null,
+          });
+        }
+        if (sampling) requestAnimationFrame(sample);
+      };
+      requestAnimationFrame(sample);
+      const ready = new Promise((resolve) => element.addEventListener('ready', resolve, { once: true }));
+      document.querySelector('main')?.append(element);
+      await Promise.race([ready, new Promise((resolve) => setTimeout(resolve, 15_000))]);
+      // Two more frames: the one that draws the module's first render, and the next.
+      await new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve)));
+      sampling = false;
+      return {
+        wrong: seen.filter((frame) => frame.visible && frame.tip === publishedTip).length,
+        last: seen[seen.length - 1] ?? null,
+        frames: seen.length,
+      };
+    }, DEFAULT.tip!);
+    expect(frames.wrong, `frames showing the template's tip, of ${frames.frames}`).toBe(0);
+    expect(frames.last).toEqual({ visible: true, tip: pair(2, 0) });
   });
 });
 
