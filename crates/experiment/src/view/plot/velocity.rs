@@ -41,7 +41,7 @@ pub const LEGEND: &[LegendEntry] = &[
     },
     LegendEntry {
         class: "mark-reachable",
-        label: "Rank 1: the only line velocities can lie on",
+        label: "At rank 1 only: the one line every tip velocity lies on",
         swatch: Swatch::Line,
         overlay: Some(Overlay::NullSpace),
     },
