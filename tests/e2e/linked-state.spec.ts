@@ -150,3 +150,26 @@ test('an element a page adds with a state of its own never shows the template’
   await expect(added.locator('.widget')).toBeVisible();
   expect(shownWithPublishedFigures(await framesSeen(page, 'added-widget'))).toEqual([]);
 });
+
+test('an added element whose module fails while its stylesheets load ends as an inert still picture', async ({
+  page,
+}) => {
+  await page.route('**/*.wasm', (route) => route.fulfill({ status: 404, body: 'gone' }));
+  await page.route('**/css/widget.css', async (route) => {
+    await new Promise((resolve) => setTimeout(resolve, 500));
+    await route.continue();
+  });
+  page.on('console', () => {});
+  await page.goto('/fixtures/no-widget-yet.html');
+  await page.evaluate(() => {
+    const element = document.createElement('jacobian-arm');
+    element.id = 'added-widget';
+    element.setAttribute('q2', '0');
+    document.querySelector('main')?.append(element);
+  });
+  const added = page.locator('jacobian-arm#added-widget');
+  await expect(added).toHaveAttribute('data-failed', '');
+  // The failure is handled once the markup is in: it is there, and inert.
+  await expect(added.locator('.widget')).toHaveAttribute('inert', '');
+  await expect(added.locator('.fallback-note')).toBeVisible();
+});

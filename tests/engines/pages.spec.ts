@@ -227,10 +227,14 @@ test.describe('the embed page', () => {
 
 test.describe('a page that adds an element later', () => {
   test('an element with a state of its own never shows the template’s figures', async ({ session }) => {
-    // A page without a widget yet: the added element is the first to need the stylesheets.
+    // A page without a widget yet, so that the added element is the first to need the
+    // stylesheets. Unlike the Chromium test, this one cannot slow them down: before the fix it
+    // caught the fault in 5 of 6 loads, not in every one.
     await session.open('/fixtures/no-widget-yet.html');
-    await session.evaluate(() => customElements.whenDefined('jacobian-arm'));
-    // A sampler records what the added element shows on every frame until it is ready.
+    await session.evaluate(async () => {
+      await customElements.whenDefined('jacobian-arm');
+    });
+    // Every frame until the element is ready, since a wrong figure may show for a single one.
     const frames = await session.evaluate(async (publishedTip: string) => {
       const element = document.createElement('jacobian-arm');
       element.id = 'added-widget';

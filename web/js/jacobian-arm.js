@@ -75,25 +75,29 @@ function templateMarkup() {
 }
 
 /**
- * Adds the widget's stylesheets to a shadow root filled from the template.
+ * Links the widget's stylesheets into a shadow root about to be filled from the template, after
+ * what the root shows now, and waits for them.
  * @param {ShadowRoot} root
- * @returns {Promise<unknown>} settled once each has loaded or failed
+ * @returns {Promise<Node[]>} the links, once each has loaded or failed
  */
-function styleShadowRoot(root) {
-  const settled = [];
-  for (const path of ['../css/marks.css', '../css/widget.css']) {
+async function shadowRootStyles(root) {
+  const links = ['../css/marks.css', '../css/widget.css'].map((path) => {
     const link = root.ownerDocument.createElement('link');
     link.rel = 'stylesheet';
     link.href = new URL(path, import.meta.url).href;
-    settled.push(
+    return link;
+  });
+  // A link loads only in a connected tree: for an element removed meanwhile, once it is back.
+  const settled = links.map(
+    (link) =>
       new Promise((resolve) => {
         link.addEventListener('load', resolve, { once: true });
         link.addEventListener('error', resolve, { once: true });
       }),
-    );
-    root.append(link);
-  }
-  return Promise.all(settled);
+  );
+  root.append(...links);
+  await Promise.all(settled);
+  return links;
 }
 // standalone: end
 
@@ -280,11 +284,11 @@ class JacobianArm extends HTMLElement {
     const markup = await templateMarkup();
     const holder = document.createElement('template');
     holder.innerHTML = markup;
-    root.replaceChildren();
-    // The markup goes in once its styles apply. Before, it would show unstyled for a frame, and
-    // with the template's figures even where the element asks for others: the rule that hides
-    // them until the module has drawn is in widget.css.
-    await styleShadowRoot(root);
+    // widget.css holds the rule that hides a widget whose state is pending, so the markup goes
+    // in only once the stylesheets apply; until then the root keeps what it shows (nothing, or
+    // the widget being upgraded), so the page does not jump either.
+    const styles = await shadowRootStyles(root);
+    for (const node of [...root.childNodes]) if (!styles.includes(node)) node.remove();
     root.append(holder.content);
   }
 
@@ -294,7 +298,11 @@ class JacobianArm extends HTMLElement {
    * @param {'full' | 'light'} name
    */
   async start(root, filled, name) {
-    const [glue] = await Promise.all([instantiate(name), filled]);
+    // Both settle before a failure is handled: the markup must be in place to be marked inert.
+    const [loaded, markup] = await Promise.allSettled([instantiate(name), filled]);
+    if (markup.status === 'rejected') throw markup.reason;
+    if (loaded.status === 'rejected') throw loaded.reason;
+    const glue = loaded.value;
     // `interactions` set after the element was added still counts, up to the moment the widget
     // is built: then it needs the other module.
     const wanted = moduleFor(this);

@@ -268,7 +268,7 @@ fn optimise(rustc_output: &Path, module: &Path) -> Result<()> {
 }
 
 /// wasm-opt's flag for a module that never uses its lowest kilobyte of memory: it may then fold
-/// constant offsets into loads and stores (about 400 B less gzip for the light module). See
+/// constant offsets into loads and stores (about 340 B less gzip for the light module). See
 /// [`low_memory_flag`].
 const LOW_MEMORY_UNUSED: &str = "--low-memory-unused";
 
@@ -820,6 +820,16 @@ mod tests {
             bytes
         };
         assert_eq!(low_memory_flag(&module(&[8])), None, "data at 8");
+        assert_eq!(
+            low_memory_flag(&module(&[0xff, 0x07])),
+            None,
+            "data at 1023"
+        );
+        assert_eq!(
+            low_memory_flag(&module(&[0x80, 0x08])),
+            Some(LOW_MEMORY_UNUSED),
+            "data at 1024"
+        );
         assert_eq!(
             low_memory_flag(&module(&[0x80, 0x80, 0xc0, 0x00])),
             Some(LOW_MEMORY_UNUSED),

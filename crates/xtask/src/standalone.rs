@@ -146,7 +146,7 @@ fn swap_loader(element: &str, wasm_base64: &str, css: &str, template: &str) -> R
          const preloadedModule = () => 'full';\n\
          const widgetSheet = new CSSStyleSheet();\n\
          widgetSheet.replaceSync({css_literal});\n\
-         function styleShadowRoot(root) {{\n  root.adoptedStyleSheets = [widgetSheet];\n}}\n\
+         async function shadowRootStyles(root) {{\n  root.adoptedStyleSheets = [widgetSheet];\n  return [];\n}}\n\
          const templateMarkup = async () => {template_literal};\n"
     );
     Ok(format!(
