@@ -67,6 +67,24 @@ async function waitForFrames(page: Page, id: string, count: number): Promise<voi
   await expect.poll(async () => (await framesSeen(page, id)).length, { timeout: 10_000 }).toBeGreaterThanOrEqual(count);
 }
 
+/** Makes `css/widget.css`, which holds the rule that hides a pending widget, arrive 500 ms late. */
+async function slowWidgetStylesheet(page: Page): Promise<void> {
+  await page.route('**/css/widget.css', async (route) => {
+    await new Promise((resolve) => setTimeout(resolve, 500));
+    await route.continue();
+  });
+}
+
+/** Adds `<jacobian-arm id="added-widget" q2="0">` to the page's main element, as a page script would. */
+async function addElementInItsOwnState(page: Page): Promise<void> {
+  await page.evaluate(() => {
+    const element = document.createElement('jacobian-arm');
+    element.id = 'added-widget';
+    element.setAttribute('q2', '0');
+    document.querySelector('main')?.append(element);
+  });
+}
+
 function shownWithPublishedFigures(frames: Seen[]): Seen[] {
   return frames.filter((frame) => frame.visible && frame.tip === PUBLISHED_TIP);
 }
@@ -125,19 +143,10 @@ test('an element a page adds with a state of its own never shows the template’
 }) => {
   await sampleEveryFrame(page);
   const release = await holdModule(page);
-  // A page whose widgets are filled from the template, with the widget's stylesheet slow to
-  // come: the rule that keeps a pending widget hidden is in it.
-  await page.route('**/css/widget.css', async (route) => {
-    await new Promise((resolve) => setTimeout(resolve, 500));
-    await route.continue();
-  });
+  // A page whose widgets are filled from the template, with the stylesheet slow to come.
+  await slowWidgetStylesheet(page);
   await page.goto('/fixtures/mixed-modules.html');
-  await page.evaluate(() => {
-    const element = document.createElement('jacobian-arm');
-    element.id = 'added-widget';
-    element.setAttribute('q2', '0');
-    document.querySelector('main')?.append(element);
-  });
+  await addElementInItsOwnState(page);
   // The template arrives without the module: the element is filled, and stays hidden.
   await expect(page.locator('jacobian-arm#added-widget [data-readout=tip]')).toHaveCount(1);
   await waitForFrames(page, 'added-widget', 10);
@@ -155,18 +164,10 @@ test('an added element whose module fails while its stylesheets load ends as an 
   page,
 }) => {
   await page.route('**/*.wasm', (route) => route.fulfill({ status: 404, body: 'gone' }));
-  await page.route('**/css/widget.css', async (route) => {
-    await new Promise((resolve) => setTimeout(resolve, 500));
-    await route.continue();
-  });
+  await slowWidgetStylesheet(page);
   page.on('console', () => {});
   await page.goto('/fixtures/no-widget-yet.html');
-  await page.evaluate(() => {
-    const element = document.createElement('jacobian-arm');
-    element.id = 'added-widget';
-    element.setAttribute('q2', '0');
-    document.querySelector('main')?.append(element);
-  });
+  await addElementInItsOwnState(page);
   const added = page.locator('jacobian-arm#added-widget');
   await expect(added).toHaveAttribute('data-failed', '');
   // The failure is handled once the markup is in: it is there, and inert.
