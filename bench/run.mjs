@@ -10,7 +10,9 @@
 // A round loads ours and the baseline (in alternating order), each in its own fresh context,
 // waits for both first complete paints, then drags the q1 slider and sets `state`
 // programmatically on both, in chunks that alternate between the two pages; then it loads each
-// `--loads` more times for first-paint and interactive samples, and the lesson page once. Every figure is a
+// `--loads` more times for first-paint and interactive samples, with a copy of our embed page without
+// its scripts between the two (the same prerendered widget, which can only paint), and the lesson
+// page once. Every figure is a
 // median; ratios are ours / baseline from the same run, because the machine is noisy and only
 // ratios measured side by side hold. Budgets are checked by reading these figures, never by a
 // timed test.
@@ -52,6 +54,8 @@ const VARIANTS = {
   ours: { label: 'ours', path: '/embed.html', host: 'jacobian-arm' },
   baseline: { label: 'baseline', path: '/baseline/embed.html', host: 'baseline-arm' },
   lesson: { label: 'lesson', path: '/index.html', host: 'jacobian-arm' },
+  // Written by `cargo xtask bench`: what no script design can paint sooner than.
+  withoutScripts: { label: 'without scripts', path: '/embed-without-scripts.html', host: 'jacobian-arm' },
 };
 /** The Performance domain's cumulative durations we report, in seconds there, ms here. */
 const METRICS = [
@@ -432,6 +436,8 @@ async function main() {
   const runs = { ours: [], baseline: [], lesson: [] };
   // First-render samples: the interactive loads and `--loads` more of each per round.
   const loads = { ours: [], baseline: [], lesson: [] };
+  // The page without scripts, each load beside the baseline's load of the same turn.
+  const stillLoads = { ours: [], baseline: [] };
   try {
     // One untimed load of each page, so that no variant pays for a cold disk cache.
     for (const variant of Object.values(VARIANTS)) await load(browser, options, variant);
@@ -452,7 +458,11 @@ async function main() {
         for (const opened of pages) await opened.close();
       }
       for (let extra = 0; extra < options.loads; extra += 1) {
-        for (const name of order) loads[name].push((await load(browser, options, VARIANTS[name], true)).firstRender);
+        for (const name of order) {
+          loads[name].push((await load(browser, options, VARIANTS[name], true)).firstRender);
+          if (name === order[0]) stillLoads.ours.push((await load(browser, options, VARIANTS.withoutScripts)).firstRender);
+        }
+        stillLoads.baseline.push(loads.baseline.at(-1));
       }
       runs.lesson.push(await load(browser, options, VARIANTS.lesson));
       loads.lesson.push(runs.lesson.at(-1).firstRender);
@@ -507,6 +517,7 @@ async function main() {
       })(),
       'embed: interactive (first slider input answered)', 'ms', (r) => r.interactive, { digits: 1 },
     ),
+    withoutScriptsFirstPaint: figure(stillLoads, 'embed page without its scripts (a floor): first paint of the complete widget', 'ms', (r) => r.painted, { digits: 1 }),
     lessonFirstRender: figure({ ours: loads.lesson }, 'lesson page: first paint of the complete widget', 'ms', (r) => r.painted, { digits: 1 }),
     domNodes: figure(embedRuns, 'embed page: DOM nodes (shadow trees included)', '', (r) => r.nodes.dom, { digits: 0 }),
     laidOutNodes: figure(embedRuns, 'embed page: nodes laid out (layout objects)', '', (r) => r.nodes.laidOut, { digits: 0 }),
@@ -526,7 +537,8 @@ async function main() {
   const budgets = [
     check('embed page, gzip total', transfer.ours.total.gzip, BUDGETS.embedGzip, `${transfer.ours.total.gzip} B ≤ 40 KB (40 000 B)`),
     check('wasm, gzip', wasm?.gzip ?? NaN, BUDGETS.wasmGzip, `${wasm?.gzip} B ≤ 30 KB (30 000 B)`),
-    check('first paint of the complete widget vs baseline', figures.firstPaint.ratio, BUDGETS.firstPaintRatio, `${ratioText(figures.firstPaint)} ≤ 0.500×`),
+    check('first paint of the complete widget vs baseline', figures.firstPaint.ratio, BUDGETS.firstPaintRatio,
+      `${ratioText(figures.firstPaint)} ≤ 0.500×; the page without its scripts: ${ratioText(figures.withoutScriptsFirstPaint)}`),
     check('interactive vs baseline', figures.interactive.ratio, BUDGETS.interactiveRatio, `${ratioText(figures.interactive)} ≤ 1.000×`),
     check('drag, script per input vs baseline', figures.drag_script.ratio, BUDGETS.dragScriptRatio, `${ratioText(figures.drag_script)} ≤ 1.100×`),
     check('drag, task per input vs baseline', figures.drag_task.ratio, BUDGETS.dragTaskRatio, `${ratioText(figures.drag_task)} ≤ 1.100×`),

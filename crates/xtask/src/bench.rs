@@ -7,7 +7,10 @@
 //! so the baseline is served by the same server with the same CSP and never ships), run the
 //! native bench (`crates/experiment/benches/update.rs`), serve the bench site on a loopback
 //! port and run the Node driver `bench/run.mjs`, which alternates ours and the baseline for
-//! several rounds and reports medians and ratios. BENCHMARKS.md explains every figure.
+//! several rounds and reports medians and ratios. Beside them it loads a copy of our embed page
+//! without its scripts, the same prerendered widget and stylesheets and nothing else: no script
+//! design can paint sooner than it, so it shows how far the first-paint budget is in reach.
+//! BENCHMARKS.md explains every figure.
 //!
 //! A budget that is not met is reported, not failed: the machine is noisy and figures are read,
 //! never asserted by a timed test. The task fails only when something could not be measured.
@@ -43,6 +46,7 @@ pub(crate) fn run(rounds: u32) -> Result<()> {
     let site = target_dir().join("bench-site");
     assemble(&dist, &root.join("bench/baseline"), &site)?;
     write_baseline_markup(&dist, &site)?;
+    write_page_without_scripts(&dist, &site)?;
     println!("    wrote {}", site.display());
 
     header("native view-model bench (the view model as the module builds it)");
@@ -146,6 +150,71 @@ fn write_baseline_markup(dist: &Path, site: &Path) -> Result<()> {
     )
 }
 
+/// Where the bench site keeps the copy of the embed page without its scripts.
+const PAGE_WITHOUT_SCRIPTS: &str = "embed-without-scripts.html";
+
+/// Writes [`PAGE_WITHOUT_SCRIPTS`]: `dist/embed.html` without its scripts and the preloads of the
+/// module and its glue, so that it paints the prerendered widget and never starts it.
+fn write_page_without_scripts(dist: &Path, site: &Path) -> Result<()> {
+    let fix = "keep web/embed.html's scripts as <script …></script> and its module preloads as \
+               <link rel=\"modulepreload\"> and <link … href=\"pkg/….wasm\">";
+    let page = std::fs::read_to_string(dist.join("embed.html"))
+        .or_fail(|| "reading dist/embed.html".into(), fix)?;
+    let still = without_scripts(&page);
+    if still.contains("<script") || still.contains("pkg/") {
+        return Err(Error::new(
+            "dist/embed.html still names a script or the module once its scripts are taken out",
+            fix,
+        ));
+    }
+    let path = site.join(PAGE_WITHOUT_SCRIPTS);
+    std::fs::write(&path, still).or_fail(
+        || format!("writing {}", path.display()),
+        "check the permissions of target/",
+    )
+}
+
+/// A page without its `<script>` elements and without the links that fetch the module or its
+/// glue ahead of them.
+fn without_scripts(page: &str) -> String {
+    let mut kept = String::with_capacity(page.len());
+    let mut rest = page;
+    while let Some(start) = rest.find('<') {
+        kept.push_str(&rest[..start]);
+        let tail = &rest[start..];
+        let end = if tail.starts_with("<script") {
+            tail.find("</script>").map(|end| end + "</script>".len())
+        } else if tail.starts_with("<link") {
+            tail.find('>')
+                .map(|end| end + 1)
+                .filter(|&end| fetches_the_module(&tail[..end]))
+        } else {
+            None
+        };
+        match end {
+            Some(end) => {
+                rest = &tail[end..];
+                // The tag's own line goes with it.
+                if kept.ends_with(|c: char| c == ' ') && rest.starts_with('\n') {
+                    kept.truncate(kept.trim_end_matches(' ').len());
+                    rest = &rest[1..];
+                }
+            }
+            None => {
+                kept.push('<');
+                rest = &tail[1..];
+            }
+        }
+    }
+    kept.push_str(rest);
+    kept
+}
+
+/// Whether a `<link …>` tag preloads the module or its glue.
+fn fetches_the_module(tag: &str) -> bool {
+    tag.contains("rel=\"modulepreload\"") || tag.contains(".wasm\"")
+}
+
 /// The native bench's figures, ns per update: wall-clock medians, and CPU time where known.
 #[derive(Debug, PartialEq)]
 struct Native {
@@ -243,6 +312,51 @@ mod tests {
         assert_eq!(parse_native("bench-native view_ns=5"), None);
         assert_eq!(parse_native("bench-native view_ns=NaN analyse_ns=1"), None);
         assert_eq!(parse_native("experiment::view, one update: 5 ns"), None);
+    }
+
+    #[test]
+    fn the_page_without_scripts_keeps_the_widget_and_its_stylesheets() {
+        let page = "<head>\n  <script src=\"js/pending.js\"></script>\n  \
+                    <link rel=\"stylesheet\" href=\"css/embed.css\">\n  \
+                    <link rel=\"modulepreload\" href=\"pkg/glue-1.js\">\n  \
+                    <link rel=\"preload\" href=\"pkg/glue-1_bg.wasm\" as=\"fetch\" crossorigin>\n  \
+                    <link rel=\"preload\" href=\"css/widget.css\" as=\"style\">\n  \
+                    <script type=\"module\" async src=\"js/jacobian-arm.js\"></script>\n</head>\n\
+                    <body><jacobian-arm><template shadowrootmode=\"open\">\
+                    <link rel=\"stylesheet\" href=\"css/widget.css\"><p>1 &lt; 2</p>\
+                    </template></jacobian-arm></body>";
+        assert_eq!(
+            without_scripts(page),
+            "<head>\n  <link rel=\"stylesheet\" href=\"css/embed.css\">\n  \
+             <link rel=\"preload\" href=\"css/widget.css\" as=\"style\">\n</head>\n\
+             <body><jacobian-arm><template shadowrootmode=\"open\">\
+             <link rel=\"stylesheet\" href=\"css/widget.css\"><p>1 &lt; 2</p>\
+             </template></jacobian-arm></body>"
+        );
+    }
+
+    #[test]
+    fn the_built_embed_page_loses_every_script() {
+        let scratch = std::env::temp_dir().join(format!("bench-still-{}", std::process::id()));
+        let (dist, site) = (scratch.join("dist"), scratch.join("site"));
+        std::fs::create_dir_all(&dist).unwrap();
+        std::fs::create_dir_all(&site).unwrap();
+        std::fs::write(
+            dist.join("embed.html"),
+            std::fs::read_to_string(repo_root().join("web/embed.html")).unwrap(),
+        )
+        .unwrap();
+        write_page_without_scripts(&dist, &site).unwrap();
+        let still = std::fs::read_to_string(site.join(PAGE_WITHOUT_SCRIPTS)).unwrap();
+        assert!(
+            !still.contains("<script") && !still.contains("pkg/"),
+            "{still}"
+        );
+        assert!(
+            still.contains("<jacobian-arm") && still.contains("css/embed.css"),
+            "{still}"
+        );
+        std::fs::remove_dir_all(&scratch).unwrap();
     }
 
     #[test]
