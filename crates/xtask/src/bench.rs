@@ -195,7 +195,7 @@ fn without_scripts(page: &str) -> String {
             Some(end) => {
                 rest = &tail[end..];
                 // The tag's own line goes with it.
-                if kept.ends_with(|c: char| c == ' ') && rest.starts_with('\n') {
+                if kept.ends_with(' ') && rest.starts_with('\n') {
                     kept.truncate(kept.trim_end_matches(' ').len());
                     rest = &rest[1..];
                 }
