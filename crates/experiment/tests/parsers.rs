@@ -1238,20 +1238,30 @@ fn overlay_and_interaction_lists_turn_on_exactly_what_they_name() {
             Overlay::name,
             |list, overlay| Overlays::from_list(list).contains(overlay),
         );
-        check_list(
-            &mut rng,
-            case,
-            &Interaction::ALL,
-            Interaction::name,
-            |list, interaction| Interactions::from_list(list).contains(interaction),
-        );
+        if cfg!(feature = "interactions") {
+            check_list(
+                &mut rng,
+                case,
+                &Interaction::ALL,
+                Interaction::name,
+                |list, interaction| Interactions::from_list(list).contains(interaction),
+            );
+        } else {
+            // Built without them, as the light module is, no list turns any on.
+            let list = random_list(&mut rng, &interaction_keys);
+            assert!(
+                !Interactions::from_list(&list).any(),
+                "case {case}: {list:?}"
+            );
+        }
     }
     assert_eq!(Overlays::from_list("none"), Overlays::NONE);
     assert_eq!(Overlays::from_list(&overlay_keys.join(",")), Overlays::ALL);
     assert_eq!(Interactions::from_list(""), Interactions::NONE);
+    let every = Interactions::from_list(&interaction_keys.join(" "));
     assert_eq!(
-        Interactions::from_list(&interaction_keys.join(" ")),
-        Interactions::ALL
+        Interaction::ALL.map(|interaction| every.contains(interaction)),
+        [cfg!(feature = "interactions"); 4]
     );
 }
 
@@ -1367,6 +1377,8 @@ fn interaction_settings_from_pairs_stay_finite_in_range_and_explain() {
 }
 
 #[test]
+// Turns interactions on: without the feature they all read as off (see `without_interactions`).
+#[cfg(feature = "interactions")]
 fn interaction_settings_with_text_for_every_setting() {
     use experiment::{Interactions, Manipulation};
     let mut rng = Rng::new(0x5eed_0012);

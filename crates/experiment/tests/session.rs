@@ -87,6 +87,8 @@ fn a_slider_moved_before_the_module_started_is_taken_over() {
 }
 
 #[test]
+// Turns interactions on: without the feature they all read as off (see `without_interactions`).
+#[cfg(feature = "interactions")]
 fn the_templates_hidden_settings_are_not_mistaken_for_a_readers_input() {
     // The template renders every panel hidden and without values: a range input without one
     // sits at its midpoint, 0.90 m for a link length.
@@ -437,6 +439,8 @@ fn a_short_step_is_shown_to_the_precision_it_was_given() {
 }
 
 #[test]
+// Turns interactions on: without the feature they all read as off (see `without_interactions`).
+#[cfg(feature = "interactions")]
 fn the_state_lists_its_keys_by_the_registrys_names_and_order() {
     let mut session = Session::new(&[("interactions", "all")], None, None, None);
     let names = |session: &Session| -> Vec<&'static str> {
@@ -465,4 +469,31 @@ fn the_state_lists_its_keys_by_the_registrys_names_and_order() {
         state.contains(&("vx", 0.25)) && state.contains(&("vy", -0.5)),
         "{state:?}"
     );
+}
+
+/// The view model as the light module builds it, without the interactions: an element asked
+/// for all of them (the script loads the full module for one, so this is a page that calls the
+/// light module anyway) draws what an element asked for none draws, lists the five controls as
+/// its state and refuses an interaction's key.
+#[test]
+#[cfg(not(feature = "interactions"))]
+fn without_interactions() {
+    let mut asked = Session::new(&[("interactions", "all")], None, None, None);
+    let mut plain = Session::new(&[], None, None, None);
+    asked.frame(0.0);
+    plain.frame(0.0);
+    assert!(!plain.unpacked_edits().is_empty());
+    assert_eq!(asked.unpacked_edits(), plain.unpacked_edits());
+    let names: Vec<&str> = asked.state().into_iter().map(|(name, _)| name).collect();
+    assert_eq!(names, ["q1", "q2", "rate1", "rate2", "dt"]);
+    for key in ["l1", "l2", "damping", "tx", "ty", "vx", "vy"] {
+        let refused = asked
+            .set_state(&[(key.to_owned(), Field::Number(0.5))])
+            .expect_err("refused");
+        assert_eq!(
+            (refused.kind, refused.key.as_str()),
+            (StateErrorKind::Type, key)
+        );
+    }
+    assert_eq!(asked.state(), plain.state());
 }

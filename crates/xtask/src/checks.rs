@@ -126,7 +126,29 @@ fn clippy_native() -> Result<()> {
         ]),
         "fix the clippy findings above (lints come from [workspace.lints] in Cargo.toml); \
          reproduce with `cargo clippy --workspace --all-targets -- -D warnings`",
+    )?;
+    // The view model and its tests without the interactions, as the light module builds it:
+    // what only the interactions use is dead code there.
+    util::run(
+        light_view_model("clippy").args(["--all-targets", "--", "-D", "warnings"]),
+        "fix the clippy findings above; reproduce with `cargo clippy -p experiment \
+         --no-default-features --features markup --all-targets -- -D warnings`",
     )
+}
+
+/// `cargo SUBCOMMAND -p experiment` without the interactions, as the light module builds the
+/// view model, but with the markup's names, by which the integration tests find marks.
+fn light_view_model(subcommand: &str) -> Command {
+    let mut command = util::cargo();
+    command.args([
+        subcommand,
+        "-p",
+        "experiment",
+        "--no-default-features",
+        "--features",
+        "markup",
+    ]);
+    command
 }
 
 fn clippy_wasm() -> Result<()> {
@@ -155,11 +177,17 @@ fn test_native() -> Result<()> {
         "fix the failing tests above; rerun one crate with `cargo test -p CRATE`",
     )?;
     // The view model as the light module builds it: without the interactions, whose keys and
-    // code must then be refused or left out.
+    // code must then be refused or left out. Its unit tests exactly so; the integration tests
+    // with the markup's names as well, which they find marks by.
     util::run(
         util::cargo().args(["test", "-p", "experiment", "--no-default-features", "--lib"]),
         "fix the failing tests above; rerun with \
          `cargo test -p experiment --no-default-features --lib`",
+    )?;
+    util::run(
+        light_view_model("test").args(["--tests"]),
+        "fix the failing tests above; rerun with \
+         `cargo test -p experiment --no-default-features --features markup --tests`",
     )
 }
 
