@@ -336,7 +336,8 @@ mod tests {
     }
 
     #[test]
-    fn the_built_embed_page_loses_every_script() {
+    fn the_sites_embed_page_loses_every_script() {
+        // The page as written; the build changes only the names of the module and its glue.
         let scratch = std::env::temp_dir().join(format!("bench-still-{}", std::process::id()));
         let (dist, site) = (scratch.join("dist"), scratch.join("site"));
         std::fs::create_dir_all(&dist).unwrap();
