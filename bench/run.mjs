@@ -10,10 +10,9 @@
 // A round loads ours and the baseline (in alternating order), each in its own fresh context,
 // waits for both first complete paints, then drags the q1 slider and sets `state`
 // programmatically on both, in chunks that alternate between the two pages; then it loads each
-// `--loads` more times for first-paint and interactive samples, with a copy of our embed page without
-// its scripts between the two (the same prerendered widget, which can only paint), and the lesson
-// page once. Every figure is a
-// median; ratios are ours / baseline from the same run, because the machine is noisy and only
+// `--loads` more times for interactive samples (which put q₁ on the slider) and `--loads` more
+// for first-paint samples (which send no input), with a copy of our embed page without its scripts
+// between the two of each such pair, and the lesson page once. Every figure is a median; ratios are ours / baseline from the same run, because the machine is noisy and only
 // ratios measured side by side hold. Budgets are checked by reading these figures, never by a
 // timed test.
 
@@ -54,7 +53,7 @@ const VARIANTS = {
   ours: { label: 'ours', path: '/embed.html', host: 'jacobian-arm' },
   baseline: { label: 'baseline', path: '/baseline/embed.html', host: 'baseline-arm' },
   lesson: { label: 'lesson', path: '/index.html', host: 'jacobian-arm' },
-  // Written by `cargo xtask bench`: what no script design can paint sooner than.
+  // Written by `cargo xtask bench` (see crates/xtask/src/bench.rs).
   withoutScripts: { label: 'without scripts', path: '/embed-without-scripts.html', host: 'jacobian-arm' },
 };
 /** The Performance domain's cumulative durations we report, in seconds there, ms here. */
@@ -434,10 +433,14 @@ async function main() {
   const browser = await chromium.launch({ executablePath: CHROMIUM, args: LAUNCH_ARGS });
   const chromiumVersion = browser.version();
   const runs = { ours: [], baseline: [], lesson: [] };
-  // First-render samples: the interactive loads and `--loads` more of each per round.
+  // First-render samples: each round's first load of each page and `--loads` more, none of
+  // them sent any input, so that the frame a first paint waits for holds no answer to one.
   const loads = { ours: [], baseline: [], lesson: [] };
-  // The page without scripts, each load beside the baseline's load of the same turn.
-  const stillLoads = { ours: [], baseline: [] };
+  // The extra pairs of those loads, each with the page without scripts loaded between the two.
+  const turns = [];
+  // Interactive samples: `--loads` more of each page per round, which put q₁ on the slider
+  // from their first complete render on.
+  const answers = { ours: [], baseline: [] };
   try {
     // One untimed load of each page, so that no variant pays for a cold disk cache.
     for (const variant of Object.values(VARIANTS)) await load(browser, options, variant);
@@ -458,11 +461,12 @@ async function main() {
         for (const opened of pages) await opened.close();
       }
       for (let extra = 0; extra < options.loads; extra += 1) {
-        for (const name of order) {
-          loads[name].push((await load(browser, options, VARIANTS[name], true)).firstRender);
-          if (name === order[0]) stillLoads.ours.push((await load(browser, options, VARIANTS.withoutScripts)).firstRender);
-        }
-        stillLoads.baseline.push(loads.baseline.at(-1));
+        for (const name of order) answers[name].push((await load(browser, options, VARIANTS[name], true)).firstRender);
+        const turn = { [order[0]]: (await load(browser, options, VARIANTS[order[0]])).firstRender };
+        turn.withoutScripts = (await load(browser, options, VARIANTS.withoutScripts)).firstRender;
+        turn[order[1]] = (await load(browser, options, VARIANTS[order[1]])).firstRender;
+        for (const name of order) loads[name].push(turn[name]);
+        turns.push(turn);
       }
       runs.lesson.push(await load(browser, options, VARIANTS.lesson));
       loads.lesson.push(runs.lesson.at(-1).firstRender);
@@ -512,12 +516,19 @@ async function main() {
       // Loads where either page never answered are left out as pairs, so that ours[i] and
       // baseline[i] stay side by side.
       (() => {
-        const answered = loads.ours.map((r, i) => r.interactive !== null && loads.baseline[i]?.interactive != null);
-        return { ours: loads.ours.filter((_, i) => answered[i]), baseline: loads.baseline.filter((_, i) => answered[i]) };
+        const answered = answers.ours.map((r, i) => r.interactive !== null && answers.baseline[i]?.interactive != null);
+        return { ours: answers.ours.filter((_, i) => answered[i]), baseline: answers.baseline.filter((_, i) => answered[i]) };
       })(),
       'embed: interactive (first slider input answered)', 'ms', (r) => r.interactive, { digits: 1 },
     ),
-    withoutScriptsFirstPaint: figure(stillLoads, 'embed page without its scripts (a floor): first paint of the complete widget', 'ms', (r) => r.painted, { digits: 1 }),
+    withoutScriptsFirstPaint: figure(
+      { ours: turns.map((t) => t.withoutScripts), baseline: turns.map((t) => t.baseline) },
+      'the embed page without its scripts (a floor): first paint of the complete widget', 'ms', (r) => r.painted, { digits: 1 },
+    ),
+    scriptsFirstPaint: figure(
+      { ours: turns.map((t) => t.ours), baseline: turns.map((t) => t.withoutScripts) },
+      'embed: first paint of the complete widget, against the page without its scripts (in the baseline column)', 'ms', (r) => r.painted, { digits: 1 },
+    ),
     lessonFirstRender: figure({ ours: loads.lesson }, 'lesson page: first paint of the complete widget', 'ms', (r) => r.painted, { digits: 1 }),
     domNodes: figure(embedRuns, 'embed page: DOM nodes (shadow trees included)', '', (r) => r.nodes.dom, { digits: 0 }),
     laidOutNodes: figure(embedRuns, 'embed page: nodes laid out (layout objects)', '', (r) => r.nodes.laidOut, { digits: 0 }),
@@ -569,7 +580,7 @@ async function main() {
     f.pairedRatios ? `${fmt(f.pairedRatios.min, 2)}–${fmt(f.pairedRatios.max, 2)}` : '–',
   ]);
   const plural = (n, word) => `${n} ${word}${n === 1 ? '' : 's'}`;
-  sections.push(`### Time (medians; first render over ${plural(loads.ours.length, 'load')} of each page, the rest over ${plural(options.rounds, 'round')})\n\n`
+  sections.push(`### Time (medians; first render over ${plural(loads.ours.length, 'load')} of each page and ${plural(turns.length, 'load')} of the page without scripts, interactive over ${plural(answers.ours.length, 'load')}, the rest over ${plural(options.rounds, 'round')})\n\n`
     + 'ratio = median of ours / median of the baseline; 95 % interval = where that ratio falls in 95 % of bootstrap resamples of this run\'s side-by-side pairs of samples (none below ' + MIN_PAIRS + ' pairs), which says how closely this run pins it down, not how far another run may move; side-by-side ratios = the smallest and largest ratio of two samples taken in the same round.\n\n'
     + `${table(['figure', 'ours', 'baseline', 'ratio', '95 % interval', 'side-by-side ratios'], timeRows)}\n`);
   if (native) {

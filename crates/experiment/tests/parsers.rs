@@ -1238,22 +1238,23 @@ fn overlay_and_interaction_lists_turn_on_exactly_what_they_name() {
             Overlay::name,
             |list, overlay| Overlays::from_list(list).contains(overlay),
         );
-        if cfg!(feature = "interactions") {
-            check_list(
-                &mut rng,
-                case,
-                &Interaction::ALL,
-                Interaction::name,
-                |list, interaction| Interactions::from_list(list).contains(interaction),
-            );
-        } else {
-            // Built without them, as the light module is, no list turns any on.
-            let list = random_list(&mut rng, &interaction_keys);
-            assert!(
-                !Interactions::from_list(&list).any(),
-                "case {case}: {list:?}"
+        // Read the same in both builds; built without them, as the light module is, none
+        // of the interactions a list names is on.
+        let list = random_list(&mut rng, &interaction_keys);
+        let words = list_words(&list);
+        let parsed = Interactions::from_list(&list);
+        let mut named = Interactions::NONE;
+        for interaction in Interaction::ALL {
+            let listed = words.contains(&"all") || words.contains(&interaction.name());
+            named = named.with(interaction, listed);
+            assert_eq!(
+                parsed.contains(interaction),
+                listed && cfg!(feature = "interactions"),
+                "case {case}: {list:?}, {}",
+                interaction.name()
             );
         }
+        assert_eq!(parsed, named, "case {case}: {list:?}");
     }
     assert_eq!(Overlays::from_list("none"), Overlays::NONE);
     assert_eq!(Overlays::from_list(&overlay_keys.join(",")), Overlays::ALL);
@@ -1261,7 +1262,7 @@ fn overlay_and_interaction_lists_turn_on_exactly_what_they_name() {
     let every = Interactions::from_list(&interaction_keys.join(" "));
     assert_eq!(
         Interaction::ALL.map(|interaction| every.contains(interaction)),
-        [cfg!(feature = "interactions"); 4]
+        [cfg!(feature = "interactions"); Interaction::ALL.len()]
     );
 }
 

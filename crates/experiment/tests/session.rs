@@ -87,8 +87,6 @@ fn a_slider_moved_before_the_module_started_is_taken_over() {
 }
 
 #[test]
-// Turns interactions on: without the feature they all read as off (see `without_interactions`).
-#[cfg(feature = "interactions")]
 fn the_templates_hidden_settings_are_not_mistaken_for_a_readers_input() {
     // The template renders every panel hidden and without values: a range input without one
     // sits at its midpoint, 0.90 m for a link length.
@@ -96,6 +94,23 @@ fn the_templates_hidden_settings_are_not_mistaken_for_a_readers_input() {
     let slider = Slot::SettingSlider(experiment::SettingId::UpperLength).index();
     session.adopt_fields(&[(slider, "0.9")]);
     session.frame(0.0);
+    if !cfg!(feature = "interactions") {
+        // Without them the link lengths are not part of the state, and their field is left be.
+        assert!(
+            session.state().iter().all(|(name, _)| *name != "l1"),
+            "{:?}",
+            session.state()
+        );
+        assert!(
+            session
+                .unpacked_edits()
+                .iter()
+                .all(|(at, ..)| *at != slider),
+            "{:?}",
+            session.unpacked_edits()
+        );
+        return;
+    }
     assert!(
         session.state().contains(&("l1", 1.0)),
         "{:?}",
@@ -439,7 +454,7 @@ fn a_short_step_is_shown_to_the_precision_it_was_given() {
 }
 
 #[test]
-// Turns interactions on: without the feature they all read as off (see `without_interactions`).
+// The interactions' keys: without the feature none is part of a state (see `without_interactions`).
 #[cfg(feature = "interactions")]
 fn the_state_lists_its_keys_by_the_registrys_names_and_order() {
     let mut session = Session::new(&[("interactions", "all")], None, None, None);
@@ -471,19 +486,53 @@ fn the_state_lists_its_keys_by_the_registrys_names_and_order() {
     );
 }
 
-/// The view model as the light module builds it, without the interactions: an element asked
-/// for all of them (the script loads the full module for one, so this is a page that calls the
-/// light module anyway) draws what an element asked for none draws, lists the five controls as
-/// its state and refuses an interaction's key.
+/// The view model as the light module builds it, without the interactions. In the browser an
+/// element that asks for an interaction gets the full module; this is a page that loads the light
+/// one regardless. Asked for all of them, the element draws, answers and records what an element
+/// asked for none does, through every slot of the interactions' panels, and refuses their keys.
 #[test]
 #[cfg(not(feature = "interactions"))]
 fn without_interactions() {
+    use experiment::{Action, SettingId};
     let mut asked = Session::new(&[("interactions", "all")], None, None, None);
     let mut plain = Session::new(&[], None, None, None);
-    asked.frame(0.0);
-    plain.frame(0.0);
-    assert!(!plain.unpacked_edits().is_empty());
-    assert_eq!(asked.unpacked_edits(), plain.unpacked_edits());
+    let settings = [
+        SettingId::UpperLength,
+        SettingId::ForeLength,
+        SettingId::Damping,
+    ];
+    let fields: Vec<(u16, &str)> = settings
+        .iter()
+        .flat_map(|&id| {
+            [
+                (Slot::SettingSlider(id).index(), "0.6"),
+                (Slot::SettingNumber(id).index(), "0.6"),
+            ]
+        })
+        .collect();
+    let mut steps: Vec<Box<dyn Fn(&mut Session) -> Effects>> = vec![
+        Box::new(|session| session.frame(0.0)),
+        Box::new(|session| session.adopt_fields(&fields)),
+    ];
+    for &(slot, _) in &fields {
+        steps.push(Box::new(move |session| session.input(slot, "0.7")));
+        steps.push(Box::new(move |session| session.commit(slot, "0.8")));
+    }
+    for action in Action::ALL {
+        steps.push(Box::new(move |session| {
+            session.click(Slot::Action(action).index())
+        }));
+    }
+    for (step, run) in steps.iter().enumerate() {
+        assert_eq!(run(&mut asked), run(&mut plain), "step {step}");
+        asked.frame(0.0);
+        plain.frame(0.0);
+        assert_eq!(
+            asked.unpacked_edits(),
+            plain.unpacked_edits(),
+            "step {step}"
+        );
+    }
     let names: Vec<&str> = asked.state().into_iter().map(|(name, _)| name).collect();
     assert_eq!(names, ["q1", "q2", "rate1", "rate2", "dt"]);
     for key in ["l1", "l2", "damping", "tx", "ty", "vx", "vy"] {

@@ -336,28 +336,32 @@ mod tests {
     }
 
     #[test]
-    fn the_sites_embed_page_loses_every_script() {
-        // The page as written; the build changes only the names of the module and its glue.
+    fn the_sites_embed_page_loses_its_scripts_and_module_preloads_and_nothing_else() {
+        // The page as written, whose head the build keeps (it fills the element's shadow root
+        // and names the module's files by their hashes).
+        let page = std::fs::read_to_string(repo_root().join("web/embed.html")).unwrap();
         let scratch = std::env::temp_dir().join(format!("bench-still-{}", std::process::id()));
         let (dist, site) = (scratch.join("dist"), scratch.join("site"));
         std::fs::create_dir_all(&dist).unwrap();
         std::fs::create_dir_all(&site).unwrap();
-        std::fs::write(
-            dist.join("embed.html"),
-            std::fs::read_to_string(repo_root().join("web/embed.html")).unwrap(),
-        )
-        .unwrap();
+        std::fs::write(dist.join("embed.html"), &page).unwrap();
         write_page_without_scripts(&dist, &site).unwrap();
         let still = std::fs::read_to_string(site.join(PAGE_WITHOUT_SCRIPTS)).unwrap();
-        assert!(
-            !still.contains("<script") && !still.contains("pkg/"),
-            "{still}"
-        );
-        assert!(
-            still.contains("<jacobian-arm") && still.contains("css/embed.css"),
-            "{still}"
-        );
         std::fs::remove_dir_all(&scratch).unwrap();
+        // Each of those is one line of the page's head; every other line stays as it is.
+        let kept: String = page
+            .split_inclusive('\n')
+            .filter(|line| {
+                !(line.contains("<script")
+                    || line.contains("modulepreload")
+                    || line.contains(".wasm\""))
+            })
+            .collect();
+        assert_eq!(still, kept);
+        assert_eq!(page.lines().count() - still.lines().count(), 4, "{still}");
+        for stylesheet in ["css/embed.css", "css/marks.css", "css/widget.css"] {
+            assert!(still.contains(stylesheet), "{stylesheet}");
+        }
     }
 
     #[test]
