@@ -510,7 +510,9 @@ fn without_interactions() {
             ]
         })
         .collect();
-    let mut steps: Vec<Box<dyn Fn(&mut Session) -> Effects>> = vec![
+    // What a reader or the page does to the element, one step at a time.
+    type Step<'a> = Box<dyn Fn(&mut Session) -> Effects + 'a>;
+    let mut steps: Vec<Step<'_>> = vec![
         Box::new(|session| session.frame(0.0)),
         Box::new(|session| session.adopt_fields(&fields)),
     ];
