@@ -11,10 +11,11 @@
 // waits for both first complete paints, then drags the q1 slider and sets `state`
 // programmatically on both, in chunks that alternate between the two pages; then it loads each
 // `--loads` more times for interactive samples (which put q₁ on the slider) and `--loads` more
-// for first-paint samples (which send no input), with a copy of our embed page without its scripts
-// between the two of each such pair, and the lesson page once. Every figure is a median; ratios are ours / baseline from the same run, because the machine is noisy and only
-// ratios measured side by side hold. Budgets are checked by reading these figures, never by a
-// timed test.
+// for first-paint samples (which send no input), with a copy of our embed page without its
+// scripts between the two of each such pair, and the lesson page once. Every figure is a median;
+// ratios are ours / baseline from the same run, because the machine is noisy and only ratios
+// measured side by side hold. Budgets are checked by reading these figures, never by a timed
+// test.
 
 import { chromium } from 'playwright-core';
 import { readFileSync, writeFileSync, mkdirSync, statSync } from 'node:fs';

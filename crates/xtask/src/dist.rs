@@ -227,7 +227,7 @@ fn cargo_home() -> PathBuf {
 /// one for the folders that hold them, which catches a registry or checkout that this very
 /// build downloads (it keeps the registry's folder name, not the machine's path). rustc uses
 /// the last flag that matches.
-pub(crate) fn dependency_path_remaps(cargo_home: &Path) -> Vec<String> {
+fn dependency_path_remaps(cargo_home: &Path) -> Vec<String> {
     let folders_in = |path: PathBuf| -> Vec<PathBuf> {
         let mut folders: Vec<PathBuf> = std::fs::read_dir(path)
             .into_iter()

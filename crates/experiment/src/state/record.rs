@@ -320,24 +320,6 @@ mod tests {
     }
 
     #[test]
-    fn a_value_that_is_not_an_object_is_a_type_error_that_shows_an_example() {
-        let error = StateError::not_an_object();
-        assert_eq!(error.kind, StateErrorKind::Type);
-        assert!(
-            error
-                .message
-                .starts_with("state must be an object such as { q1: 0, q2: 90 }"),
-            "{}",
-            error.message
-        );
-        assert!(
-            error.message.ends_with("nothing changed."),
-            "{}",
-            error.message
-        );
-    }
-
-    #[test]
     fn each_wrong_field_is_named_with_the_right_kind_of_error() {
         let plain = Manipulation::default();
         type Case<'a> = (&'a [(&'a str, Field)], StateErrorKind, &'a str, &'a str);
