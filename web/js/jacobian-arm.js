@@ -389,6 +389,8 @@ class JacobianArm extends HTMLElement {
       const button = event.target.closest?.('button[data-slot]');
       if (button) this.call(() => this.widget.click(slotOf(button)), event, undefined, true);
     }, options);
+    // Only the full module has the handles' calls: the light one has no handles to drag.
+    if (typeof this.widget.pointer !== 'function') return;
     const phases = { pointerdown: 0, pointermove: 1, pointerup: 2, pointercancel: 2, lostpointercapture: 2 };
     for (const [type, phase] of Object.entries(phases)) {
       root.addEventListener(type, (event) => {

@@ -17,9 +17,7 @@ mod math;
 
 use std::cell::RefCell;
 
-use experiment::input::ScreenMatrix;
-use experiment::{Field, PointerPhase, Session, StateError, StateErrorKind};
-use kinematics::DVec2;
+use experiment::{Field, Session, StateError, StateErrorKind};
 use wasm_bindgen::JsCast;
 use wasm_bindgen::prelude::*;
 
@@ -160,40 +158,6 @@ impl Widget {
         self.session.borrow_mut().click(slot).bits()
     }
 
-    /// A pointer event on a handle: `phase` 0 down, 1 move, 2 up; the pointer in CSS pixels and
-    /// the screen matrix `a`…`f` of the plot under the handle.
-    #[allow(clippy::too_many_arguments)]
-    pub fn pointer(
-        &self,
-        slot: u16,
-        phase: u8,
-        pointer: i32,
-        x: f64,
-        y: f64,
-        a: f64,
-        b: f64,
-        c: f64,
-        d: f64,
-        e: f64,
-        f: f64,
-    ) -> u32 {
-        let phase = match phase {
-            0 => PointerPhase::Down,
-            1 => PointerPhase::Move,
-            _ => PointerPhase::Up,
-        };
-        let screen = ScreenMatrix { a, b, c, d, e, f };
-        self.session
-            .borrow_mut()
-            .pointer(slot, phase, pointer, DVec2::new(x, y), screen)
-            .bits()
-    }
-
-    /// A key pressed on the element with this slot.
-    pub fn key(&self, slot: u16, key: &str, shift: bool) -> u32 {
-        self.session.borrow_mut().key(slot, key, shift).bits()
-    }
-
     /// One animation frame: renders the pending change and applies its edits through the bridge.
     pub fn frame(&self, time: f64) -> u32 {
         let effects = self.session.borrow_mut().frame(time);
@@ -321,6 +285,46 @@ impl Widget {
     #[wasm_bindgen(js_name = simulatePanic)]
     pub fn simulate_panic(&self) {
         panic!("simulated fault requested by simulatePanic()");
+    }
+}
+
+/// The handles' events. Only the interactions have handles, so the light module leaves these
+/// out, and the page's script listens for them only where the module has them.
+#[cfg(feature = "interactions")]
+#[wasm_bindgen]
+impl Widget {
+    /// A pointer event on a handle: `phase` 0 down, 1 move, 2 up; the pointer in CSS pixels and
+    /// the screen matrix `a`…`f` of the plot under the handle.
+    #[allow(clippy::too_many_arguments)]
+    pub fn pointer(
+        &self,
+        slot: u16,
+        phase: u8,
+        pointer: i32,
+        x: f64,
+        y: f64,
+        a: f64,
+        b: f64,
+        c: f64,
+        d: f64,
+        e: f64,
+        f: f64,
+    ) -> u32 {
+        let phase = match phase {
+            0 => experiment::PointerPhase::Down,
+            1 => experiment::PointerPhase::Move,
+            _ => experiment::PointerPhase::Up,
+        };
+        let screen = experiment::input::ScreenMatrix { a, b, c, d, e, f };
+        self.session
+            .borrow_mut()
+            .pointer(slot, phase, pointer, kinematics::DVec2::new(x, y), screen)
+            .bits()
+    }
+
+    /// A key pressed on the element with this slot.
+    pub fn key(&self, slot: u16, key: &str, shift: bool) -> u32 {
+        self.session.borrow_mut().key(slot, key, shift).bits()
     }
 }
 
