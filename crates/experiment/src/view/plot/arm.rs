@@ -12,7 +12,7 @@ use kinematics::format::{fixed_text, pair_text};
 use super::axes::{AXES_MARKS, axes_marks};
 use super::path::{PathSink, SvgPath, arrow_marks};
 use super::{
-    EXACT_ENTRY, LINEAR_ENTRY, LegendEntry, Mark, PlotScene, PlotSpec, Swatch, Tag, is_drawn,
+    EXACT_ENTRY, LINEAR_ENTRY, LegendEntry, Mark, Name, PlotScene, PlotSpec, Swatch, Tag, is_drawn,
     point_table,
 };
 use crate::analysis::{Analysis, ELLIPSE_SECONDS, Frame};
@@ -165,55 +165,73 @@ pub(crate) fn scene(analysis: &Analysis) -> Rc<PlotScene> {
             .when(shown.ellipse, |mark| mark.drawn(ellipse_outline())),
         line(
             shown.ellipse,
-            "ellipse-major",
-            "mark-ellipse-axis",
+            "ellipse-major".into(),
+            "mark-ellipse-axis".into(),
             start_tip,
             frame.to_px(analysis.tip + major),
         ),
         line(
             shown.ellipse && !ellipse.is_degenerate(),
-            "ellipse-minor",
-            "mark-ellipse-axis",
+            "ellipse-minor".into(),
+            "mark-ellipse-axis".into(),
             start_tip,
             frame.to_px(analysis.tip + minor),
         ),
         line(
             shown.moved,
-            "start-upper-link",
-            "mark-ghost",
+            "start-upper-link".into(),
+            "mark-ghost".into(),
             shoulder,
             start_elbow,
         ),
         line(
             shown.moved,
-            "start-fore-link",
-            "mark-ghost",
+            "start-fore-link".into(),
+            "mark-ghost".into(),
             start_elbow,
             start_tip,
         ),
         line(
             shown.motion,
-            "path-linear",
-            "mark-path-linear",
+            "path-linear".into(),
+            "mark-path-linear".into(),
             start_tip,
             linear,
         ),
         Mark::new("path-exact", Tag::Path, "mark-path-exact")
             .when(shown.motion, |mark| mark.drawn(exact_path())),
-        line(true, "upper-link", "mark-link", shoulder, elbow),
-        line(true, "fore-link", "mark-link", elbow, tip),
-        circle(true, "shoulder-joint", "mark-joint", shoulder, 5.0),
-        circle(true, "elbow-joint", "mark-joint", elbow, 4.0),
-        circle(shown.moved, "start-tip", "mark-start", start_tip, 3.0),
-        // The tip dot is drawn first and larger than the exact square, so a
-        // rim of it shows even when the step has not moved the tip.
-        circle(true, "tip", "mark-tip", tip, 6.0),
-        square("exact", "mark-exact", exact, EXACT_HALF),
-        square("linear", "mark-linear", linear, LINEAR_HALF),
+        line(
+            true,
+            "upper-link".into(),
+            "mark-link".into(),
+            shoulder,
+            elbow,
+        ),
+        line(true, "fore-link".into(), "mark-link".into(), elbow, tip),
+        circle(
+            true,
+            "shoulder-joint".into(),
+            "mark-joint".into(),
+            shoulder,
+            5.0,
+        ),
+        circle(true, "elbow-joint".into(), "mark-joint".into(), elbow, 4.0),
         circle(
             shown.moved,
-            "linear-now",
-            "mark-linear-now",
+            "start-tip".into(),
+            "mark-start".into(),
+            start_tip,
+            3.0,
+        ),
+        // The tip dot is drawn first and larger than the exact square, so a
+        // rim of it shows even when the step has not moved the tip.
+        circle(true, "tip".into(), "mark-tip".into(), tip, 6.0),
+        square("exact".into(), "mark-exact".into(), exact, EXACT_HALF),
+        square("linear".into(), "mark-linear".into(), linear, LINEAR_HALF),
+        circle(
+            shown.moved,
+            "linear-now".into(),
+            "mark-linear-now".into(),
             linear_now,
             3.5,
         ),
@@ -292,15 +310,15 @@ pub(crate) fn description(analysis: &Analysis) -> String {
     description
 }
 
-fn line(shown: bool, key: &'static str, class: &'static str, from: DVec2, to: DVec2) -> Mark {
+fn line(shown: bool, key: Name, class: Name, from: DVec2, to: DVec2) -> Mark {
     Mark::new(key, Tag::Line, class).when(shown, |mark| mark.at(&[from.x, from.y, to.x, to.y]))
 }
 
-fn circle(shown: bool, key: &'static str, class: &'static str, centre: DVec2, radius: f64) -> Mark {
+fn circle(shown: bool, key: Name, class: Name, centre: DVec2, radius: f64) -> Mark {
     Mark::new(key, Tag::Circle, class).when(shown, |mark| mark.at(&[centre.x, centre.y, radius]))
 }
 
-fn square(key: &'static str, class: &'static str, centre: DVec2, half: f64) -> Mark {
+fn square(key: Name, class: Name, centre: DVec2, half: f64) -> Mark {
     Mark::new(key, Tag::Rect, class).at(&[centre.x - half, centre.y - half, 2.0 * half, 2.0 * half])
 }
 
@@ -341,8 +359,8 @@ fn interaction_marks(analysis: &Analysis, frame: &Frame) -> Vec<Mark> {
             .when(gradient_on, |mark| mark.drawn(cross())),
     ];
     marks.extend(arrow_marks(
-        ["gradient-shaft", "gradient-head"],
-        "mark-gradient",
+        ["gradient-shaft".into(), "gradient-head".into()],
+        "mark-gradient".into(),
         tip,
         frame.to_px(analysis.tip + gradient),
         gradient_on && is_drawn(gradient),

@@ -6,7 +6,7 @@ use std::rc::Rc;
 use kinematics::DVec2;
 use kinematics::format::{fixed, fixed_text};
 
-use super::{Mark, Tag};
+use super::{Mark, Name, Tag};
 use crate::analysis::{Frame, INNER, MAX_TICKS};
 use crate::memo::{Memo, memoised};
 use crate::view::plot::path::{PathSink, SvgPath};
@@ -16,31 +16,31 @@ use crate::view::plot::path::{PathSink, SvgPath};
 pub(crate) const AXES_MARKS: usize = 3 + 2 * MAX_TICKS + 2;
 
 /// Keys of the tick-label marks, so every frame has the same marks.
-const X_TICK_KEYS: [&str; MAX_TICKS] = [
-    "x-tick-0",
-    "x-tick-1",
-    "x-tick-2",
-    "x-tick-3",
-    "x-tick-4",
-    "x-tick-5",
-    "x-tick-6",
-    "x-tick-7",
-    "x-tick-8",
-    "x-tick-9",
-    "x-tick-10",
+const X_TICK_KEYS: [Name; MAX_TICKS] = [
+    Name::new("x-tick-0"),
+    Name::new("x-tick-1"),
+    Name::new("x-tick-2"),
+    Name::new("x-tick-3"),
+    Name::new("x-tick-4"),
+    Name::new("x-tick-5"),
+    Name::new("x-tick-6"),
+    Name::new("x-tick-7"),
+    Name::new("x-tick-8"),
+    Name::new("x-tick-9"),
+    Name::new("x-tick-10"),
 ];
-const Y_TICK_KEYS: [&str; MAX_TICKS] = [
-    "y-tick-0",
-    "y-tick-1",
-    "y-tick-2",
-    "y-tick-3",
-    "y-tick-4",
-    "y-tick-5",
-    "y-tick-6",
-    "y-tick-7",
-    "y-tick-8",
-    "y-tick-9",
-    "y-tick-10",
+const Y_TICK_KEYS: [Name; MAX_TICKS] = [
+    Name::new("y-tick-0"),
+    Name::new("y-tick-1"),
+    Name::new("y-tick-2"),
+    Name::new("y-tick-3"),
+    Name::new("y-tick-4"),
+    Name::new("y-tick-5"),
+    Name::new("y-tick-6"),
+    Name::new("y-tick-7"),
+    Name::new("y-tick-8"),
+    Name::new("y-tick-9"),
+    Name::new("y-tick-10"),
 ];
 
 /// The axes' marks for `frame`, memoised by the frame and labels, so a drag that keeps the

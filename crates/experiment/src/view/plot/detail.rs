@@ -10,7 +10,8 @@ use kinematics::format::{fixed_text, pair_text};
 
 use super::path::{PathSink, SvgPath, arrow_marks};
 use super::{
-    EXACT_ENTRY, LINEAR_ENTRY, LegendEntry, Mark, PlotScene, PlotSpec, Swatch, Tag, point_table, px,
+    EXACT_ENTRY, LINEAR_ENTRY, LegendEntry, Mark, Name, PlotScene, PlotSpec, Swatch, Tag,
+    point_table, px,
 };
 use crate::analysis::{Analysis, DETAIL_THRESHOLD, DetailFrame, INNER, LEFT, TOP};
 use crate::spec::PlotKey;
@@ -164,24 +165,41 @@ pub(crate) fn scene(analysis: &Analysis) -> Rc<PlotScene> {
             .when(shown, |mark| mark.drawn(exact_path())),
         line(
             shown && moves,
-            "path-linear",
-            "mark-path-linear",
+            "path-linear".into(),
+            "mark-path-linear".into(),
             linear_path,
         ),
-        line(shown, "gap", "mark-gap", Some((linear, exact))),
+        line(
+            shown,
+            "gap".into(),
+            "mark-gap".into(),
+            Some((linear, exact)),
+        ),
         Mark::new("tip", Tag::Circle, "mark-tip").when(shown && tip_inside, |mark| {
             mark.at(&[tip.x, tip.y, TIP_RADIUS])
         }),
-        square(shown, "exact", "mark-exact", exact, EXACT_HALF),
-        square(shown, "linear", "mark-linear", linear, LINEAR_HALF),
+        square(
+            shown,
+            "exact".into(),
+            "mark-exact".into(),
+            exact,
+            EXACT_HALF,
+        ),
+        square(
+            shown,
+            "linear".into(),
+            "mark-linear".into(),
+            linear,
+            LINEAR_HALF,
+        ),
         Mark::new("gap-label", Tag::Text, "plot-note plot-note-centre").when(shown, |mark| {
             mark.at(&[gap_label_at.x, gap_label_at.y])
                 .with_text(["error ", &measured_text(step.error)].concat())
         }),
     ]);
     marks.extend(arrow_marks(
-        ["pointer-shaft", "pointer-head"],
-        "mark-pointer",
+        ["pointer-shaft".into(), "pointer-head".into()],
+        "mark-pointer".into(),
         pointer_start,
         pointer_end,
         pointing,
@@ -526,14 +544,14 @@ fn clipped_polyline(points: &[DVec2]) -> String {
     path.into_string()
 }
 
-fn line(shown: bool, key: &'static str, class: &'static str, ends: Option<(DVec2, DVec2)>) -> Mark {
+fn line(shown: bool, key: Name, class: Name, ends: Option<(DVec2, DVec2)>) -> Mark {
     Mark::new(key, Tag::Line, class).when(shown && ends.is_some(), |mark| {
         let (from, to) = ends.unwrap_or_default();
         mark.at(&[from.x, from.y, to.x, to.y])
     })
 }
 
-fn square(shown: bool, key: &'static str, class: &'static str, centre: DVec2, half: f64) -> Mark {
+fn square(shown: bool, key: Name, class: Name, centre: DVec2, half: f64) -> Mark {
     Mark::new(key, Tag::Rect, class).when(shown, |mark| {
         mark.at(&[centre.x - half, centre.y - half, 2.0 * half, 2.0 * half])
     })

@@ -8,25 +8,30 @@ use kinematics::DVec2;
 use kinematics::format::{fixed, fixed_text};
 
 use super::path::{PathSink, SvgPath};
-use super::{Mark, Tag};
+use super::{Mark, Name, Tag};
 use crate::analysis::{INNER, LogFrame, MAX_Y_DECADES, decade_at_or_below};
 use crate::memo::{Memo, memoised};
 
-const X_TICK_KEYS: [&str; 4] = ["x-tick-0", "x-tick-1", "x-tick-2", "x-tick-3"];
-const Y_TICK_KEYS: [&str; MAX_Y_DECADES + 1] = [
-    "y-tick-0",
-    "y-tick-1",
-    "y-tick-2",
-    "y-tick-3",
-    "y-tick-4",
-    "y-tick-5",
-    "y-tick-6",
-    "y-tick-7",
-    "y-tick-8",
-    "y-tick-9",
-    "y-tick-10",
-    "y-tick-11",
-    "y-tick-12",
+const X_TICK_KEYS: [Name; 4] = [
+    Name::new("x-tick-0"),
+    Name::new("x-tick-1"),
+    Name::new("x-tick-2"),
+    Name::new("x-tick-3"),
+];
+const Y_TICK_KEYS: [Name; MAX_Y_DECADES + 1] = [
+    Name::new("y-tick-0"),
+    Name::new("y-tick-1"),
+    Name::new("y-tick-2"),
+    Name::new("y-tick-3"),
+    Name::new("y-tick-4"),
+    Name::new("y-tick-5"),
+    Name::new("y-tick-6"),
+    Name::new("y-tick-7"),
+    Name::new("y-tick-8"),
+    Name::new("y-tick-9"),
+    Name::new("y-tick-10"),
+    Name::new("y-tick-11"),
+    Name::new("y-tick-12"),
 ];
 
 /// The log axes' marks for `frame`, memoised by the frame and labels.

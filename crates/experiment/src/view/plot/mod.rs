@@ -141,22 +141,60 @@ pub struct Mark {
     pub visible: bool,
 }
 
+/// A mark's key or class. Only the markup writes names, so without the `markup` feature a name
+/// holds nothing: its text is dropped where it is written, and the module carries no names.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Name {
+    #[cfg(feature = "markup")]
+    text: &'static str,
+}
+
+impl Name {
+    /// The name with this text.
+    // Always inlined, so that without the markup the text is dead where it is written.
+    #[inline(always)]
+    pub const fn new(text: &'static str) -> Name {
+        #[cfg(not(feature = "markup"))]
+        let _ = text;
+        Name {
+            #[cfg(feature = "markup")]
+            text,
+        }
+    }
+
+    /// The name's text.
+    #[cfg(feature = "markup")]
+    pub const fn as_str(self) -> &'static str {
+        self.text
+    }
+}
+
+impl From<&'static str> for Name {
+    #[inline(always)]
+    fn from(text: &'static str) -> Name {
+        Name::new(text)
+    }
+}
+
 impl Mark {
     /// A visible mark with no text.
-    // Out of line: inlined, it is a dozen stores at each of its call sites. Without the
-    // `markup` feature the names go unused, but those passed on through the plots' helpers
-    // (about 1 KB) stay in the module as data: inlining this everywhere to drop them measured
-    // 600 B more code for 56 B less gzip.
+    // The names are taken here, inlined, so that the module, which holds none, is passed none.
+    #[inline(always)]
+    pub fn new(key: impl Into<Name>, tag: Tag, class: impl Into<Name>) -> Mark {
+        Mark::named(key.into(), tag, class.into())
+    }
+
+    // Out of line: inlined, it is a dozen stores at each of its call sites.
     #[inline(never)]
-    pub fn new(key: &'static str, tag: Tag, class: &'static str) -> Mark {
+    fn named(key: Name, tag: Tag, class: Name) -> Mark {
         #[cfg(not(feature = "markup"))]
         let _ = (key, class);
         Mark {
             #[cfg(feature = "markup")]
-            key,
+            key: key.as_str(),
             tag,
             #[cfg(feature = "markup")]
-            class,
+            class: class.as_str(),
             // Set once, at its exact size; a mark that stays hidden allocates nothing.
             geometry: Vec::new(),
             visible: true,

@@ -4,7 +4,7 @@
 use kinematics::DVec2;
 use kinematics::format::write_fixed_bytes;
 
-use super::{Mark, Tag};
+use super::{Mark, Name, Tag};
 
 /// Receives outlines point by point, in SVG user units.
 pub trait PathSink {
@@ -133,8 +133,8 @@ pub fn arrow_head(from: DVec2, to: DVec2, sink: &mut impl PathSink) -> DVec2 {
 
 /// A shaft and a head from `from` to `to` (user units), both hidden when not `shown`.
 pub(crate) fn arrow_marks(
-    keys: [&'static str; 2],
-    class: &'static str,
+    keys: [Name; 2],
+    class: Name,
     from: DVec2,
     to: DVec2,
     shown: bool,

@@ -10,7 +10,7 @@ use kinematics::{DVec2, Singularity};
 
 use super::axes::{AXES_MARKS, axes_marks};
 use super::path::arrow_marks;
-use super::{LegendEntry, Mark, PlotScene, PlotSpec, Swatch, Tag, is_drawn, point_table};
+use super::{LegendEntry, Mark, Name, PlotScene, PlotSpec, Swatch, Tag, is_drawn, point_table};
 use crate::analysis::{Analysis, Frame};
 use crate::spec::{Interaction, Overlay, PlotKey};
 
@@ -70,20 +70,20 @@ pub(crate) fn scene(analysis: &Analysis) -> Rc<PlotScene> {
     marks.extend(request_marks(analysis, &frame));
     marks.extend(arrow(
         &frame,
-        ["shoulder-shaft", "shoulder-head"],
-        "mark-shoulder",
+        ["shoulder-shaft".into(), "shoulder-head".into()],
+        "mark-shoulder".into(),
         vectors[0],
     ));
     marks.extend(arrow(
         &frame,
-        ["elbow-shaft", "elbow-head"],
-        "mark-elbow",
+        ["elbow-shaft".into(), "elbow-head".into()],
+        "mark-elbow".into(),
         vectors[1],
     ));
     marks.extend(arrow(
         &frame,
-        ["sum-shaft", "sum-head"],
-        "mark-sum",
+        ["sum-shaft".into(), "sum-head".into()],
+        "mark-sum".into(),
         vectors[2],
     ));
     let origin = frame.to_px(DVec2::ZERO);
@@ -192,7 +192,7 @@ fn null_space_marks(frame: &Frame, null_space: Option<(DVec2, DVec2)>) -> [Mark;
 
 /// An arrow from the origin: a shaft line (dashed or dotted by class) and a
 /// solid head, both hidden for a zero vector.
-fn arrow(frame: &Frame, keys: [&'static str; 2], class: &'static str, vector: DVec2) -> [Mark; 2] {
+fn arrow(frame: &Frame, keys: [Name; 2], class: Name, vector: DVec2) -> [Mark; 2] {
     let from = frame.to_px(DVec2::ZERO);
     arrow_marks(keys, class, from, frame.to_px(vector), is_drawn(vector))
 }
@@ -215,8 +215,8 @@ fn request_marks(analysis: &Analysis, frame: &Frame) -> Vec<Mark> {
     let gap = asked - analysis.velocity;
     let mut marks = Vec::with_capacity(3);
     marks.extend(arrow_marks(
-        ["request-shaft", "request-head"],
-        "mark-request",
+        ["request-shaft".into(), "request-head".into()],
+        "mark-request".into(),
         origin,
         asked_px,
         shown && is_drawn(asked),
