@@ -2,8 +2,10 @@
 //!
 //! It sends the same security headers the lesson must live with in production (a strict
 //! Content-Security-Policy that still lets WebAssembly compile), so a page that only works
-//! without them fails here first. One thread per connection and `Connection: close` keep it
-//! simple; it only ever serves one developer or one test run on loopback.
+//! without them fails here first. One thread per connection keeps it simple; it only ever serves
+//! one developer, one test run or the bench on loopback. Connections are kept alive between
+//! requests, as any production server keeps them, so that the bench does not measure a new
+//! connection for every file of a page.
 
 use std::io::{self, BufRead, BufReader, Write};
 use std::net::{TcpListener, TcpStream};
@@ -150,23 +152,53 @@ struct Response {
 fn handle(root: &Path, stream: TcpStream) -> io::Result<()> {
     // A client that opens a connection and never speaks must not pin a thread forever.
     stream.set_read_timeout(Some(Duration::from_secs(30)))?;
+    // Each response goes out at once (see `write_response`).
+    stream.set_nodelay(true)?;
     let mut reader = BufReader::new(stream.try_clone()?);
-    let Some((method, target)) = read_head(&mut reader)? else {
-        return Ok(());
-    };
-    let response = respond(root, &method, &target);
-    if !response.status.starts_with('2') && !response.status.starts_with('3') {
-        eprintln!("serve: {method} {target} -> {}", response.status);
+    let mut writer = stream;
+    while let Some(request) = read_head(&mut reader)? {
+        let response = respond(root, &request.method, &request.target);
+        if !response.status.starts_with('2') && !response.status.starts_with('3') {
+            eprintln!(
+                "serve: {} {} -> {}",
+                request.method, request.target, response.status
+            );
+        }
+        write_response(
+            &mut writer,
+            &response,
+            request.method == "HEAD",
+            request.keep_alive,
+        )?;
+        if !request.keep_alive {
+            break;
+        }
+        // A kept connection that falls idle is let go sooner than a new one.
+        writer.set_read_timeout(Some(Duration::from_secs(5)))?;
     }
-    write_response(stream, &response, method == "HEAD")
+    Ok(())
 }
 
-/// Reads the request line and skips the headers; `None` if the client closed first.
-fn read_head(reader: &mut impl BufRead) -> io::Result<Option<(String, String)>> {
+/// One request's line, and whether the client will send another on its connection.
+#[derive(Debug, PartialEq, Eq)]
+struct Request {
+    method: String,
+    target: String,
+    keep_alive: bool,
+}
+
+/// Reads the request line and the headers, keeping only whether the connection stays open
+/// (HTTP/1.1's default, unless the client sends `Connection: close`); `None` if the client
+/// closed first.
+fn read_head(reader: &mut impl BufRead) -> io::Result<Option<Request>> {
     let mut request_line = String::new();
     if reader.read_line(&mut request_line)? == 0 {
         return Ok(None);
     }
+    let mut parts = request_line.split_whitespace();
+    let method = parts.next().unwrap_or_default().to_string();
+    let target = parts.next().unwrap_or_default().to_string();
+    let mut keep_alive = parts.next() == Some("HTTP/1.1");
     let mut total = request_line.len();
     loop {
         let mut line = String::new();
@@ -181,11 +213,17 @@ fn read_head(reader: &mut impl BufRead) -> io::Result<Option<(String, String)>> 
         if read == 0 || line == "\r\n" || line == "\n" {
             break;
         }
+        if let Some((name, value)) = line.split_once(':')
+            && name.trim().eq_ignore_ascii_case("connection")
+        {
+            keep_alive = !value.trim().eq_ignore_ascii_case("close");
+        }
     }
-    let mut parts = request_line.split_whitespace();
-    let method = parts.next().unwrap_or_default().to_string();
-    let target = parts.next().unwrap_or_default().to_string();
-    Ok(Some((method, target)))
+    Ok(Some(Request {
+        method,
+        target,
+        keep_alive,
+    }))
 }
 
 fn respond(root: &Path, method: &str, target: &str) -> Response {
@@ -242,24 +280,33 @@ fn text_response(status: &'static str, text: &str) -> Response {
     }
 }
 
-fn write_response(mut stream: TcpStream, response: &Response, head_only: bool) -> io::Result<()> {
+fn write_response(
+    stream: &mut TcpStream,
+    response: &Response,
+    head_only: bool,
+    keep_alive: bool,
+) -> io::Result<()> {
     let mut head = format!(
         "HTTP/1.1 {}\r\nContent-Type: {}\r\nContent-Length: {}\r\n\
          Content-Security-Policy: {CONTENT_SECURITY_POLICY}\r\n\
          X-Content-Type-Options: nosniff\r\n\
-         Cache-Control: no-cache\r\nConnection: close\r\n",
+         Cache-Control: no-cache\r\nConnection: {}\r\n",
         response.status,
         response.content_type,
         response.body.len(),
+        if keep_alive { "keep-alive" } else { "close" },
     );
     if let Some(location) = &response.location {
         head.push_str(&format!("Location: {location}\r\n"));
     }
     head.push_str("\r\n");
-    stream.write_all(head.as_bytes())?;
+    // One write: a head written apart from its body left the body waiting for the client's
+    // delayed acknowledgement of the head (Nagle's algorithm).
+    let mut message = head.into_bytes();
     if !head_only {
-        stream.write_all(&response.body)?;
+        message.extend_from_slice(&response.body);
     }
+    stream.write_all(&message)?;
     stream.flush()
 }
 
@@ -373,7 +420,11 @@ mod tests {
         std::thread::spawn(move || serve_dir(&root, listener));
         for (target, status) in [("/", "200 OK"), ("/nope", "404 Not Found")] {
             let mut stream = TcpStream::connect(address).unwrap();
-            write!(stream, "GET {target} HTTP/1.1\r\nHost: x\r\n\r\n").unwrap();
+            write!(
+                stream,
+                "GET {target} HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n"
+            )
+            .unwrap();
             let mut reply = String::new();
             stream.read_to_string(&mut reply).unwrap();
             assert!(
@@ -388,5 +439,37 @@ mod tests {
                 "{reply}"
             );
         }
+    }
+
+    #[test]
+    fn a_connection_serves_requests_until_the_client_says_close() {
+        let site = Site::new("keep-alive");
+        let listener = TcpListener::bind("127.0.0.1:0").unwrap();
+        let address = listener.local_addr().unwrap();
+        let root = site.root();
+        std::thread::spawn(move || serve_dir(&root, listener));
+        let mut stream = TcpStream::connect(address).unwrap();
+        stream
+            .set_read_timeout(Some(Duration::from_secs(10)))
+            .unwrap();
+        write!(
+            stream,
+            "GET /css/site.css HTTP/1.1\r\nHost: x\r\n\r\n\
+             GET / HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n"
+        )
+        .unwrap();
+        // Ends only if the server closes the connection after the second response.
+        let mut reply = String::new();
+        stream.read_to_string(&mut reply).unwrap();
+        let starts: Vec<usize> = reply
+            .match_indices("HTTP/1.1 200 OK\r\n")
+            .map(|(at, _)| at)
+            .collect();
+        assert_eq!(starts.len(), 2, "{reply}");
+        let (first, second) = reply.split_at(starts[1]);
+        assert!(first.contains("Connection: keep-alive\r\n"), "{first}");
+        assert!(first.ends_with("\r\n\r\nbody{}"), "{first}");
+        assert!(second.contains("Connection: close\r\n"), "{second}");
+        assert!(second.ends_with("<title>home</title>"), "{second}");
     }
 }
