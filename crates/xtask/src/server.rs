@@ -300,8 +300,8 @@ fn write_response(
         head.push_str(&format!("Location: {location}\r\n"));
     }
     head.push_str("\r\n");
-    // One write: a head written apart from its body left the body waiting for the client's
-    // delayed acknowledgement of the head (Nagle's algorithm).
+    // One write, on a socket without Nagle's algorithm (see `handle`): the body never waits
+    // behind a small head for the client's acknowledgement.
     let mut message = head.into_bytes();
     if !head_only {
         message.extend_from_slice(&response.body);
