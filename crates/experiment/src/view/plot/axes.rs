@@ -7,7 +7,7 @@ use kinematics::DVec2;
 use kinematics::format::{fixed, fixed_text};
 
 use super::{Mark, Name, Tag};
-use crate::analysis::{Frame, INNER, MAX_TICKS};
+use crate::analysis::{Frame, INNER, MAX_TICKS, MAX_Y_DECADES};
 use crate::memo::{Memo, memoised};
 use crate::view::plot::path::{PathSink, SvgPath};
 
@@ -15,8 +15,16 @@ use crate::view::plot::path::{PathSink, SvgPath};
 /// axes, and the two axis labels.
 pub(crate) const AXES_MARKS: usize = 3 + 2 * MAX_TICKS + 2;
 
-/// Keys of the tick-label marks, so every frame has the same marks.
-const X_TICK_KEYS: [Name; MAX_TICKS] = [
+/// The most tick labels an axis has, on these axes or on the convergence plot's log axes.
+const MOST_TICKS: usize = if MAX_TICKS > MAX_Y_DECADES + 1 {
+    MAX_TICKS
+} else {
+    MAX_Y_DECADES + 1
+};
+
+/// Keys of the tick-label marks, in order along each axis, so every frame has the same marks;
+/// an axis with fewer ticks takes the first of them.
+pub(crate) const X_TICK_KEYS: [Name; MOST_TICKS] = [
     Name::new("x-tick-0"),
     Name::new("x-tick-1"),
     Name::new("x-tick-2"),
@@ -28,8 +36,10 @@ const X_TICK_KEYS: [Name; MAX_TICKS] = [
     Name::new("x-tick-8"),
     Name::new("x-tick-9"),
     Name::new("x-tick-10"),
+    Name::new("x-tick-11"),
+    Name::new("x-tick-12"),
 ];
-const Y_TICK_KEYS: [Name; MAX_TICKS] = [
+pub(crate) const Y_TICK_KEYS: [Name; MOST_TICKS] = [
     Name::new("y-tick-0"),
     Name::new("y-tick-1"),
     Name::new("y-tick-2"),
@@ -41,6 +51,8 @@ const Y_TICK_KEYS: [Name; MAX_TICKS] = [
     Name::new("y-tick-8"),
     Name::new("y-tick-9"),
     Name::new("y-tick-10"),
+    Name::new("y-tick-11"),
+    Name::new("y-tick-12"),
 ];
 
 /// The axes' marks for `frame`, memoised by the frame and labels, so a drag that keeps the
@@ -100,7 +112,7 @@ fn build_marks(&(frame, x_label, y_label): &(Frame, &'static str, &'static str))
             .copied()
             .filter(|_| index.abs_diff(centre) % every == 0)
     };
-    for (index, key) in X_TICK_KEYS.into_iter().enumerate() {
+    for (index, &key) in X_TICK_KEYS[..MAX_TICKS].iter().enumerate() {
         let tick = labelled_tick(index);
         let at = frame.to_px(DVec2::splat(tick.unwrap_or(0.0)));
         marks.push(
@@ -110,7 +122,7 @@ fn build_marks(&(frame, x_label, y_label): &(Frame, &'static str, &'static str))
                 .shown(tick.is_some()),
         );
     }
-    for (index, key) in Y_TICK_KEYS.into_iter().enumerate() {
+    for (index, &key) in Y_TICK_KEYS[..MAX_TICKS].iter().enumerate() {
         let tick = labelled_tick(index);
         let at = frame.to_px(DVec2::splat(tick.unwrap_or(0.0)));
         marks.push(

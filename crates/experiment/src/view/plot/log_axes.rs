@@ -7,32 +7,14 @@ use std::rc::Rc;
 use kinematics::DVec2;
 use kinematics::format::{fixed, fixed_text};
 
+use super::axes::{X_TICK_KEYS, Y_TICK_KEYS};
 use super::path::{PathSink, SvgPath};
-use super::{Mark, Name, Tag};
+use super::{Mark, Tag};
 use crate::analysis::{INNER, LogFrame, MAX_Y_DECADES, decade_at_or_below};
 use crate::memo::{Memo, memoised};
 
-const X_TICK_KEYS: [Name; 4] = [
-    Name::new("x-tick-0"),
-    Name::new("x-tick-1"),
-    Name::new("x-tick-2"),
-    Name::new("x-tick-3"),
-];
-const Y_TICK_KEYS: [Name; MAX_Y_DECADES + 1] = [
-    Name::new("y-tick-0"),
-    Name::new("y-tick-1"),
-    Name::new("y-tick-2"),
-    Name::new("y-tick-3"),
-    Name::new("y-tick-4"),
-    Name::new("y-tick-5"),
-    Name::new("y-tick-6"),
-    Name::new("y-tick-7"),
-    Name::new("y-tick-8"),
-    Name::new("y-tick-9"),
-    Name::new("y-tick-10"),
-    Name::new("y-tick-11"),
-    Name::new("y-tick-12"),
-];
+/// The step durations' axis has a label at each of its four decades, 0.001 s to 1 s.
+const X_TICKS: usize = 4;
 
 /// The log axes' marks for `frame`, memoised by the frame and labels.
 pub(crate) fn log_axes_marks(
@@ -75,7 +57,7 @@ fn build_marks(&(frame, x_label, y_label): &(LogFrame, &'static str, &'static st
         Mark::new("frame", Tag::Rect, "plot-frame").at(&[top_left.x, top_left.y, INNER, INNER]),
         Mark::new("grid", Tag::Path, "plot-grid").drawn(grid.into_string()),
     ];
-    for (index, key) in X_TICK_KEYS.into_iter().enumerate() {
+    for (index, &key) in X_TICK_KEYS[..X_TICKS].iter().enumerate() {
         let decade = frame.x_low + index as i32;
         let shown = decade <= frame.x_high;
         let x = frame
@@ -96,7 +78,7 @@ fn build_marks(&(frame, x_label, y_label): &(LogFrame, &'static str, &'static st
     // the top, so labels never crowd; the grid keeps every decade.
     let decades = frame.y_high - frame.y_low;
     let every = if decades > 7 { 2 } else { 1 };
-    for (index, key) in Y_TICK_KEYS.into_iter().enumerate() {
+    for (index, &key) in Y_TICK_KEYS[..=MAX_Y_DECADES].iter().enumerate() {
         let decade = frame.y_high - index as i32;
         let shown = decade >= frame.y_low && index as i32 % every == 0;
         let y = frame
