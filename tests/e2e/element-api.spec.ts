@@ -236,9 +236,14 @@ test.describe('attributes after start', () => {
     await expect(tipHandle).toBeVisible();
     await expect(readout(page, 'tip')).toHaveText('(0.366, 1.366)');
     await expect(host(page)).toHaveAttribute('data-live', '');
+    // The full module's widget listens for the handles, which the light one had none of.
+    await tipHandle.focus();
+    await page.keyboard.press('ArrowLeft');
+    await expect(readout(page, 'tip')).not.toHaveText('(0.366, 1.366)');
+    const moved = await readout(page, 'tip').textContent();
     await slider(page, 'q2').focus();
     await page.keyboard.press('Home');
-    await expect(readout(page, 'tip')).not.toHaveText('(0.366, 1.366)');
+    await expect(readout(page, 'tip')).not.toHaveText(moved ?? '');
     expect(problems).toEqual([]);
   });
 });

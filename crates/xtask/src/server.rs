@@ -21,6 +21,9 @@ pub(crate) const CONTENT_SECURITY_POLICY: &str = "default-src 'self'; \
 /// Requests bigger than this are refused; ours are a request line and a few headers.
 const MAX_HEAD_BYTES: usize = 16 * 1024;
 
+/// How long a kept connection may wait for its next request.
+const KEEP_ALIVE: Duration = Duration::from_secs(5);
+
 /// Serves the files under `root` on `listener` until the process ends.
 pub(crate) fn serve_dir(root: &Path, listener: TcpListener) -> io::Result<()> {
     let root = Arc::new(root.to_path_buf());
@@ -173,8 +176,9 @@ fn handle(root: &Path, stream: TcpStream) -> io::Result<()> {
         if !request.keep_alive {
             break;
         }
-        // A kept connection that falls idle is let go sooner than a new one.
-        writer.set_read_timeout(Some(Duration::from_secs(5)))?;
+        // An idle kept connection holds a thread; browsers open another cheaply, so it is let
+        // go after the time the response's `Keep-Alive` header promised.
+        writer.set_read_timeout(Some(KEEP_ALIVE))?;
     }
     Ok(())
 }
@@ -187,9 +191,12 @@ struct Request {
     keep_alive: bool,
 }
 
-/// Reads the request line and the headers, keeping only whether the connection stays open
-/// (HTTP/1.1's default, unless the client sends `Connection: close`); `None` if the client
-/// closed first.
+/// Reads the request line and the headers, keeping only whether the connection stays open;
+/// `None` if the client closed first. It stays open as HTTP/1.1 has it by default, unless the
+/// client's `Connection` header lists `close`; for HTTP/1.0 only if it lists `keep-alive`. A
+/// request that may carry a body (any method but GET and HEAD, or a `Content-Length` or
+/// `Transfer-Encoding` header) closes it: the body is never read, and would be taken for the
+/// next request.
 fn read_head(reader: &mut impl BufRead) -> io::Result<Option<Request>> {
     let mut request_line = String::new();
     if reader.read_line(&mut request_line)? == 0 {
@@ -198,7 +205,9 @@ fn read_head(reader: &mut impl BufRead) -> io::Result<Option<Request>> {
     let mut parts = request_line.split_whitespace();
     let method = parts.next().unwrap_or_default().to_string();
     let target = parts.next().unwrap_or_default().to_string();
-    let mut keep_alive = parts.next() == Some("HTTP/1.1");
+    let http_1_1 = parts.next() == Some("HTTP/1.1");
+    let mut connection = (false, false); // (`close` listed, `keep-alive` listed)
+    let mut body = method != "GET" && method != "HEAD";
     let mut total = request_line.len();
     loop {
         let mut line = String::new();
@@ -213,12 +222,22 @@ fn read_head(reader: &mut impl BufRead) -> io::Result<Option<Request>> {
         if read == 0 || line == "\r\n" || line == "\n" {
             break;
         }
-        if let Some((name, value)) = line.split_once(':')
-            && name.trim().eq_ignore_ascii_case("connection")
+        let Some((name, value)) = line.split_once(':') else {
+            continue;
+        };
+        let name = name.trim();
+        if name.eq_ignore_ascii_case("connection") {
+            for token in value.split(',').map(str::trim) {
+                connection.0 |= token.eq_ignore_ascii_case("close");
+                connection.1 |= token.eq_ignore_ascii_case("keep-alive");
+            }
+        } else if name.eq_ignore_ascii_case("transfer-encoding")
+            || (name.eq_ignore_ascii_case("content-length") && value.trim() != "0")
         {
-            keep_alive = !value.trim().eq_ignore_ascii_case("close");
+            body = true;
         }
     }
+    let keep_alive = !body && !connection.0 && (http_1_1 || connection.1);
     Ok(Some(Request {
         method,
         target,
@@ -290,12 +309,19 @@ fn write_response(
         "HTTP/1.1 {}\r\nContent-Type: {}\r\nContent-Length: {}\r\n\
          Content-Security-Policy: {CONTENT_SECURITY_POLICY}\r\n\
          X-Content-Type-Options: nosniff\r\n\
-         Cache-Control: no-cache\r\nConnection: {}\r\n",
+         Cache-Control: no-cache\r\n",
         response.status,
         response.content_type,
         response.body.len(),
-        if keep_alive { "keep-alive" } else { "close" },
     );
+    if keep_alive {
+        head.push_str(&format!(
+            "Connection: keep-alive\r\nKeep-Alive: timeout={}\r\n",
+            KEEP_ALIVE.as_secs()
+        ));
+    } else {
+        head.push_str("Connection: close\r\n");
+    }
     if let Some(location) = &response.location {
         head.push_str(&format!("Location: {location}\r\n"));
     }
@@ -439,6 +465,39 @@ mod tests {
                 "{reply}"
             );
         }
+    }
+
+    #[test]
+    fn a_connection_is_kept_only_where_http_allows_and_no_body_can_follow() {
+        let kept = |head: &str| {
+            read_head(&mut head.as_bytes())
+                .unwrap()
+                .map(|request| request.keep_alive)
+        };
+        assert_eq!(kept("GET / HTTP/1.1\r\nHost: x\r\n\r\n"), Some(true));
+        assert_eq!(
+            kept("GET / HTTP/1.1\r\nConnection: TE, Close\r\n\r\n"),
+            Some(false)
+        );
+        assert_eq!(kept("GET / HTTP/1.0\r\n\r\n"), Some(false));
+        assert_eq!(
+            kept("GET / HTTP/1.0\r\nConnection: Keep-Alive\r\n\r\n"),
+            Some(true)
+        );
+        assert_eq!(
+            kept("GET / HTTP/1.1\r\nContent-Length: 0\r\n\r\n"),
+            Some(true)
+        );
+        assert_eq!(
+            kept("GET / HTTP/1.1\r\nContent-Length: 3\r\n\r\nabc"),
+            Some(false)
+        );
+        assert_eq!(
+            kept("GET / HTTP/1.1\r\nTransfer-Encoding: chunked\r\n\r\n"),
+            Some(false)
+        );
+        assert_eq!(kept("POST / HTTP/1.1\r\n\r\n"), Some(false));
+        assert_eq!(kept(""), None);
     }
 
     #[test]

@@ -15,7 +15,8 @@ use crate::view::plot::path::{PathSink, SvgPath};
 /// axes, and the two axis labels.
 pub(crate) const AXES_MARKS: usize = 3 + 2 * MAX_TICKS + 2;
 
-/// The most tick labels an axis has, on these axes or on the convergence plot's log axes.
+/// The most tick labels an axis has on these axes, or on the y axis of the convergence plot's
+/// log axes (its x axis has fewer: `log_axes` checks that too).
 const MOST_TICKS: usize = if MAX_TICKS > MAX_Y_DECADES + 1 {
     MAX_TICKS
 } else {

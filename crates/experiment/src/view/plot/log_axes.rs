@@ -15,6 +15,8 @@ use crate::memo::{Memo, memoised};
 
 /// The step durations' axis has a label at each of its four decades, 0.001 s to 1 s.
 const X_TICKS: usize = 4;
+// The tick-label keys are shared with the linear axes, which must have enough of them.
+const _: () = assert!(X_TICKS <= X_TICK_KEYS.len() && MAX_Y_DECADES < Y_TICK_KEYS.len());
 
 /// The log axes' marks for `frame`, memoised by the frame and labels.
 pub(crate) fn log_axes_marks(

@@ -181,12 +181,12 @@ impl Mark {
     // The names are taken here, inlined, so that the module, which holds none, is passed none.
     #[inline(always)]
     pub fn new(key: impl Into<Name>, tag: Tag, class: impl Into<Name>) -> Mark {
-        Mark::named(key.into(), tag, class.into())
+        Mark::from_names(key.into(), tag, class.into())
     }
 
     // Out of line: inlined, it is a dozen stores at each of its call sites.
     #[inline(never)]
-    fn named(key: Name, tag: Tag, class: Name) -> Mark {
+    fn from_names(key: Name, tag: Tag, class: Name) -> Mark {
         #[cfg(not(feature = "markup"))]
         let _ = (key, class);
         Mark {
