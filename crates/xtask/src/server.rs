@@ -358,6 +358,15 @@ mod tests {
             Self(dir)
         }
 
+        /// Serves the site on a loopback port, for the rest of the test run.
+        fn serve(&self) -> std::net::SocketAddr {
+            let listener = TcpListener::bind("127.0.0.1:0").unwrap();
+            let address = listener.local_addr().unwrap();
+            let root = self.root();
+            std::thread::spawn(move || serve_dir(&root, listener));
+            address
+        }
+
         fn root(&self) -> PathBuf {
             self.0.join("root")
         }
@@ -440,10 +449,7 @@ mod tests {
     #[test]
     fn responses_carry_security_headers() {
         let site = Site::new("headers");
-        let listener = TcpListener::bind("127.0.0.1:0").unwrap();
-        let address = listener.local_addr().unwrap();
-        let root = site.root();
-        std::thread::spawn(move || serve_dir(&root, listener));
+        let address = site.serve();
         for (target, status) in [("/", "200 OK"), ("/nope", "404 Not Found")] {
             let mut stream = TcpStream::connect(address).unwrap();
             write!(
@@ -503,10 +509,7 @@ mod tests {
     #[test]
     fn a_connection_serves_requests_until_the_client_says_close() {
         let site = Site::new("keep-alive");
-        let listener = TcpListener::bind("127.0.0.1:0").unwrap();
-        let address = listener.local_addr().unwrap();
-        let root = site.root();
-        std::thread::spawn(move || serve_dir(&root, listener));
+        let address = site.serve();
         let mut stream = TcpStream::connect(address).unwrap();
         stream
             .set_read_timeout(Some(Duration::from_secs(10)))

@@ -23,38 +23,31 @@ const MOST_TICKS: usize = if MAX_TICKS > MAX_Y_DECADES + 1 {
     MAX_Y_DECADES + 1
 };
 
+/// The keys `x-tick-0`, `x-tick-1`, … of one axis's tick labels.
+macro_rules! tick_keys {
+    ($axis:literal) => {
+        [
+            Name::new(concat!($axis, "-tick-0")),
+            Name::new(concat!($axis, "-tick-1")),
+            Name::new(concat!($axis, "-tick-2")),
+            Name::new(concat!($axis, "-tick-3")),
+            Name::new(concat!($axis, "-tick-4")),
+            Name::new(concat!($axis, "-tick-5")),
+            Name::new(concat!($axis, "-tick-6")),
+            Name::new(concat!($axis, "-tick-7")),
+            Name::new(concat!($axis, "-tick-8")),
+            Name::new(concat!($axis, "-tick-9")),
+            Name::new(concat!($axis, "-tick-10")),
+            Name::new(concat!($axis, "-tick-11")),
+            Name::new(concat!($axis, "-tick-12")),
+        ]
+    };
+}
+
 /// Keys of the tick-label marks, in order along each axis, so every frame has the same marks;
 /// an axis with fewer ticks takes the first of them.
-pub(crate) const X_TICK_KEYS: [Name; MOST_TICKS] = [
-    Name::new("x-tick-0"),
-    Name::new("x-tick-1"),
-    Name::new("x-tick-2"),
-    Name::new("x-tick-3"),
-    Name::new("x-tick-4"),
-    Name::new("x-tick-5"),
-    Name::new("x-tick-6"),
-    Name::new("x-tick-7"),
-    Name::new("x-tick-8"),
-    Name::new("x-tick-9"),
-    Name::new("x-tick-10"),
-    Name::new("x-tick-11"),
-    Name::new("x-tick-12"),
-];
-pub(crate) const Y_TICK_KEYS: [Name; MOST_TICKS] = [
-    Name::new("y-tick-0"),
-    Name::new("y-tick-1"),
-    Name::new("y-tick-2"),
-    Name::new("y-tick-3"),
-    Name::new("y-tick-4"),
-    Name::new("y-tick-5"),
-    Name::new("y-tick-6"),
-    Name::new("y-tick-7"),
-    Name::new("y-tick-8"),
-    Name::new("y-tick-9"),
-    Name::new("y-tick-10"),
-    Name::new("y-tick-11"),
-    Name::new("y-tick-12"),
-];
+pub(crate) const X_TICK_KEYS: [Name; MOST_TICKS] = tick_keys!("x");
+pub(crate) const Y_TICK_KEYS: [Name; MOST_TICKS] = tick_keys!("y");
 
 /// The axes' marks for `frame`, memoised by the frame and labels, so a drag that keeps the
 /// range neither formats nor writes them again.
