@@ -39,6 +39,8 @@ const DEFAULT_READOUTS = { tip: '(1.000, 1.000)', velocity: '(0.000, 0.500)', er
 /** The q₁ the interactive probe puts on the slider, and the tip that answers it. */
 const PROBE_Q1 = '30';
 const PROBE_TIP = '(0.366, 1.366)';
+/** What the first-render probe logs once it has every time it was asked for. */
+const PROBE_DONE = 'jacobian-arm bench: first render measured';
 const BUDGETS = {
   embedGzip: 40_000,
   wasmGzip: 30_000,
@@ -149,7 +151,7 @@ function ratioInterval(ours, baseline) {
  * fires `input` every frame, as a reader who does not wait would, until the tip readout answers
  * (`interactive`). Times are performance.now(): milliseconds since navigation start.
  */
-function firstRenderProbe([expected, interactive, q1, tip]) {
+function firstRenderProbe([expected, interactive, q1, tip, PROBE_DONE]) {
   window.__bench = { complete: null, painted: null, interactive: null };
   const host = () => document.querySelector('jacobian-arm, baseline-arm');
   const readout = (root, key) => root.querySelector(`span[data-readout="${key}"]`)?.textContent;
@@ -180,6 +182,9 @@ function firstRenderProbe([expected, interactive, q1, tip]) {
       }
     }
     if (bench.painted === null || (interactive && bench.interactive === null)) requestAnimationFrame(check);
+    // Said on the console, which the driver hears without running anything in the page: a
+    // script evaluated to poll for it would land in the start-up being measured.
+    else console.log(PROBE_DONE);
   };
   requestAnimationFrame(check);
 }
@@ -229,7 +234,7 @@ async function open(browser, options, variant, interactive = false) {
   page.on('console', (message) => {
     if (message.type() === 'error') errors.push(message.text());
   });
-  await page.addInitScript(firstRenderProbe, [DEFAULT_READOUTS, interactive, PROBE_Q1, PROBE_TIP]);
+  await page.addInitScript(firstRenderProbe, [DEFAULT_READOUTS, interactive, PROBE_Q1, PROBE_TIP, PROBE_DONE]);
   const cdp = await context.newCDPSession(page);
   const requests = new Map();
   cdp.on('Network.requestWillBeSent', ({ requestId, request }) => {
@@ -250,17 +255,16 @@ async function open(browser, options, variant, interactive = false) {
   await cdp.send('Network.enable');
   await cdp.send('Performance.enable');
 
+  // Listened for before the page starts, so the probe's word cannot be missed.
+  const measured = page
+    .waitForEvent('console', { predicate: (message) => message.text() === PROBE_DONE, timeout: 30_000 })
+    .then(() => true, () => false);
   await page.goto(options.baseUrl + variant.path, { waitUntil: 'load' });
-  let firstRender;
-  for (const deadline = Date.now() + 30_000; ;) {
-    firstRender = await page.evaluate(() => ({ ...window.__bench }));
-    if (firstRender.painted !== null && (!interactive || firstRender.interactive !== null)) break;
-    if (Date.now() > deadline) {
-      await context.close();
-      throw new Error(`${variant.path}: the default readouts never appeared in <${variant.host}>'s shadow root${errors.length ? `; page errors: ${errors.join(' | ')}` : ''}`);
-    }
-    await page.waitForTimeout(50);
+  if (!(await measured)) {
+    await context.close();
+    throw new Error(`${variant.path}: the default readouts never appeared in <${variant.host}>'s shadow root${errors.length ? `; page errors: ${errors.join(' | ')}` : ''}`);
   }
+  const firstRender = await page.evaluate(() => ({ ...window.__bench }));
   for (let wait = 0; [...requests.values()].some((r) => !r.done) && wait < 50; wait += 1) {
     await page.waitForTimeout(100);
   }
