@@ -206,7 +206,7 @@ fn read_head(reader: &mut impl BufRead) -> io::Result<Option<Request>> {
     let method = parts.next().unwrap_or_default().to_string();
     let target = parts.next().unwrap_or_default().to_string();
     let http_1_1 = parts.next() == Some("HTTP/1.1");
-    let mut connection = (false, false); // (`close` listed, `keep-alive` listed)
+    let (mut close_listed, mut keep_alive_listed) = (false, false);
     let mut body = method != "GET" && method != "HEAD";
     let mut total = request_line.len();
     loop {
@@ -228,8 +228,8 @@ fn read_head(reader: &mut impl BufRead) -> io::Result<Option<Request>> {
         let name = name.trim();
         if name.eq_ignore_ascii_case("connection") {
             for token in value.split(',').map(str::trim) {
-                connection.0 |= token.eq_ignore_ascii_case("close");
-                connection.1 |= token.eq_ignore_ascii_case("keep-alive");
+                close_listed |= token.eq_ignore_ascii_case("close");
+                keep_alive_listed |= token.eq_ignore_ascii_case("keep-alive");
             }
         } else if name.eq_ignore_ascii_case("transfer-encoding")
             || (name.eq_ignore_ascii_case("content-length") && value.trim() != "0")
@@ -237,7 +237,7 @@ fn read_head(reader: &mut impl BufRead) -> io::Result<Option<Request>> {
             body = true;
         }
     }
-    let keep_alive = !body && !connection.0 && (http_1_1 || connection.1);
+    let keep_alive = !body && !close_listed && (http_1_1 || keep_alive_listed);
     Ok(Some(Request {
         method,
         target,
